@@ -1,0 +1,87 @@
+#include "cli/Cli.h"
+
+namespace isolab::cli {
+
+const QList<Command>& commands() {
+    static const QList<Command> table = {
+        {"analyze", "FILE [--json] [--curves] [--amplitudes a1,a2,...]",
+         "statics, stability, natural frequency, fn vs amplitude", {}},
+        {"frf", "FILE [--method linear|time|hb] [--direction up|down|both] "
+                "[--frequencies f1,...] [--json | --csv OUT]",
+         "base-excitation transmissibility", {}},
+        {"free", "FILE [--initial Q0] [--duration S] [--json | --csv OUT]",
+         "free response from an initial displacement", {}},
+        {"sweep", "FILE --param PATH --from X --to Y --steps N [--frf] [--json | --csv OUT]",
+         "fn, stability (and peak T) against one parameter", {}},
+        {"solve", "FILE --param PATH --target-fn F [--bracket X,Y] [--json]",
+         "the parameter value that gives a target natural frequency", {}},
+        {"load-sensitivity", "FILE --from M1 --to M2 --steps N [--json | --csv OUT]",
+         "fn against payload mass, for each re-centring mode", {}},
+        {"report", "FILE -o REPORT.pdf", "vector PDF design report", {}},
+        {"validate", "FILE", "check a project file; prints ok or every problem", {}},
+        {"examples", "", "list the bundled examples", {}},
+    };
+    return table;
+}
+
+bool isHeadless(const QStringList& args) {
+    if (args.size() < 2)
+        return false;
+    const QString& a = args[1];
+    if (a == "--version" || a == "-v" || a == "--help" || a == "-h")
+        return true;
+    for (const auto& c : commands())
+        if (c.name == a)
+            return true;
+    return false;
+}
+
+QString versionText() { return QStringLiteral("isolab " ISOLAB_VERSION); }
+
+QString helpText() {
+    QString s;
+    QTextStream t(&s);
+    t << "Isolab " ISOLAB_VERSION " - design workbench for low-natural-frequency vibration "
+         "isolators\n\n"
+      << "usage:\n"
+      << "  isolab [FILE]                 open the GUI (no FILE: the default example)\n";
+    for (const auto& c : commands()) {
+        t << "  isolab " << c.name;
+        if (!c.synopsis.isEmpty())
+            t << " " << c.synopsis;
+        t << "\n      " << c.summary;
+        if (!c.run)
+            t << "  [not built yet]";
+        t << "\n";
+    }
+    t << "  isolab --version | --help\n\n"
+      << "FILE is a path or example:NAME for a bundled example. PATH names a parameter by its\n"
+      << "JSON path, e.g. added[0].stiffness. Exit status: 0 ok, 1 the analysis could not\n"
+      << "produce the result, 2 bad usage or bad input.\n";
+    return s;
+}
+
+int run(const QStringList& args, Io& io) {
+    const QString a = args.value(1);
+    if (a == "--version" || a == "-v") {
+        io.out << versionText() << "\n";
+        return Ok;
+    }
+    if (a == "--help" || a == "-h") {
+        io.out << helpText();
+        return Ok;
+    }
+    for (const auto& c : commands()) {
+        if (c.name != a)
+            continue;
+        if (!c.run) {
+            io.err << "isolab " << a << ": not built yet\n";
+            return BadInput;
+        }
+        return c.run(args.mid(2), io);
+    }
+    io.err << "isolab: unknown command \"" << a << "\" (see isolab --help)\n";
+    return BadInput;
+}
+
+} // namespace isolab::cli

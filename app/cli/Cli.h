@@ -1,0 +1,38 @@
+#pragma once
+// The headless command line (SPEC §3). A table of sub-commands; each lives in its own file
+// under app/cli/ and registers itself in Cli.cpp's table.
+#include <QStringList>
+#include <QTextStream>
+
+#include <functional>
+
+namespace isolab::cli {
+
+/// Exit codes of SPEC §3.
+enum Exit { Ok = 0, AnalysisFailed = 1, BadInput = 2 };
+
+struct Io {
+    QTextStream& out;
+    QTextStream& err;
+};
+
+struct Command {
+    QString name;
+    QString synopsis; ///< argument synopsis after the name
+    QString summary;  ///< one line
+    std::function<int(const QStringList& args, Io& io)> run; ///< empty: not built yet
+};
+
+/// Every sub-command, in the order `--help` lists them.
+const QList<Command>& commands();
+
+/// True when argv asks for a headless sub-command or --version/--help (no GUI, no display).
+bool isHeadless(const QStringList& args);
+
+/// Runs a headless invocation; args[0] is the program name.
+int run(const QStringList& args, Io& io);
+
+QString versionText();
+QString helpText();
+
+} // namespace isolab::cli

@@ -1,0 +1,314 @@
+#include "model/Catalogue.hpp"
+
+#include "elements/Elements.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace isolab {
+
+const ParamSpec* ElementType::param(std::string_view key) const {
+    for (const auto& p : params)
+        if (p.key == key)
+            return &p;
+    return nullptr;
+}
+
+const ChoiceSpec* ElementType::choice(std::string_view key) const {
+    for (const auto& c : choices)
+        if (c.key == key)
+            return &c;
+    return nullptr;
+}
+
+namespace {
+
+ParamSpec P(std::string key, std::string label, std::string unit, Quantity q, double def,
+            Bound bound, std::string tip) {
+    ParamSpec p;
+    p.key = std::move(key);
+    p.label = std::move(label);
+    p.unit = std::move(unit);
+    p.quantity = q;
+    p.defaultValue = def;
+    p.bound = bound;
+    p.tooltip = std::move(tip);
+    return p;
+}
+ParamSpec logScale(ParamSpec p) {
+    p.logScale = true;
+    return p;
+}
+ParamSpec balance(ParamSpec p) {
+    p.balanceAllowed = true;
+    return p;
+}
+ParamSpec integer(ParamSpec p) {
+    p.integer = true;
+    return p;
+}
+ParamSpec opt(ParamSpec p) {
+    p.optional = true;
+    return p;
+}
+ParamSpec handle(ParamSpec p, HandleAxis a) {
+    p.handle = a;
+    return p;
+}
+
+std::vector<ElementType> buildCatalogue() {
+    using enum Quantity;
+    using enum Bound;
+    using namespace elements;
+    std::vector<ElementType> c;
+
+    c.push_back({"linear_spring", "Linear spring",
+                 "Coil or torsion spring: U = ½kq² − Pq (convex, the usual original system)",
+                 Role::Original,
+                 {logScale(P("stiffness", "Stiffness", "N/m", Stiffness, 9128, NonNegative,
+                             "Spring rate k (N·m/rad for a rotation coordinate)")),
+                  opt(balance(P("preload", "Preload", "N", Force, 0, Any,
+                                "Force on the payload along +q at q = 0; \"balance\" solves it so "
+                                "the operating point is an equilibrium")))},
+                 {}, false, false, false, makeLinearSpring});
+
+    c.push_back(
+        {"oblique_springs", "Oblique springs",
+         "Pre-compressed springs perpendicular to q at q = 0 (Carrella QZS): negative stiffness",
+         Role::Added,
+         {integer(opt(P("count", "Count", "", Count, 2, AtLeastOne, "Number of oblique springs"))),
+          handle(logScale(P("stiffness", "Stiffness", "N/m", Stiffness, 2000, Positive,
+                            "Rate of each oblique spring")),
+                 HandleAxis::Vertical),
+          P("free_length", "Free length", "m", Length, 0.15, Positive,
+            "Unloaded length L0 of each spring"),
+          handle(P("span", "Span", "m", Length, 0.0602, Positive,
+                   "Spring length at q = 0 (springs perpendicular to q); span < free length "
+                   "gives negative stiffness"),
+                 HandleAxis::Horizontal)},
+         {}, false, false, false, makeObliqueSprings});
+
+    c.push_back({"pendulum", "Pendulum",
+                 "Payload hanging on a pendulum of length l (horizontal isolation)",
+                 Role::Original,
+                 {P("length", "Length", "m", Length, 1.0, Positive, "Pendulum length l")},
+                 {}, false, false, false, makePendulum});
+
+    c.push_back({"inverted_pendulum", "Inverted pendulum",
+                 "Mass on an inverted pendulum: concave potential −mp g (l − √(l² − q²))",
+                 Role::Added,
+                 {handle(logScale(P("mass", "Mass", "kg", Mass, 1.0, Positive,
+                                    "Mass mp on top of the inverted pendulum")),
+                         HandleAxis::Vertical),
+                  handle(P("length", "Length", "m", Length, 0.5, Positive,
+                           "Length l of the inverted pendulum"),
+                         HandleAxis::Horizontal)},
+                 {}, false, false, false, makeInvertedPendulum});
+
+    c.push_back(
+        {"air_spring", "Air spring",
+         "Polytropic gas spring with optional auxiliary volume: K(0) = n p0 Ae²/V0",
+         Role::Original,
+         {P("area", "Effective area", "m²", Area, 0.01, Positive, "Effective area Ae"),
+          logScale(P("volume", "Volume", "m³", Volume, 0.005, Positive,
+                     "Gas volume V0 at q = 0, including any auxiliary tank")),
+          opt(balance(P("pressure", "Pressure", "Pa", Pressure, 3e5, Positive,
+                        "Absolute pressure p0 at q = 0; \"balance\" carries the load"))),
+          opt(P("ambient", "Ambient pressure", "Pa", Pressure, 101325, NonNegative,
+                "Absolute ambient pressure pa")),
+          opt(P("polytropic", "Polytropic exponent", "", Dimensionless, 1.4, Positive,
+                "n = 1 isothermal, 1.4 adiabatic (air)"))},
+         {}, false, false, false, makeAirSpring});
+
+    c.push_back({"euler_spring", "Euler spring",
+                 "Post-buckled pin-ended columns (exact elastica): a nearly constant force",
+                 Role::Either,
+                 {integer(opt(P("count", "Count", "", Count, 1, AtLeastOne, "Number of columns"))),
+                  P("length", "Length", "m", Length, 0.1, Positive, "Column length L"),
+                  logScale(P("flexural_rigidity", "Flexural rigidity", "N·m²", FlexuralRigidity,
+                             0.5, Positive, "Bending stiffness EI of each column")),
+                  opt(balance(P("precompression", "Precompression", "m", Length, 0.01, Positive,
+                                "End shortening Δ0 at q = 0; \"balance\" carries the load")))},
+                 {}, false, false, false, makeEulerSpring});
+
+    c.push_back({"magnets", "Magnets",
+                 "Payload magnet between two fixed magnets (coaxial point dipoles)", Role::Added,
+                 {logScale(P("moment_payload", "Payload moment", "A·m²", MagneticMoment, 1.0,
+                             Positive, "Dipole moment m1 of the payload magnet")),
+                  handle(logScale(P("moment_fixed", "Fixed moment", "A·m²", MagneticMoment, 1.0,
+                                    Positive, "Dipole moment m2 of each fixed magnet")),
+                         HandleAxis::Vertical),
+                  handle(P("gap", "Gap", "m", Length, 0.03, Positive,
+                           "Distance from the payload magnet to each fixed magnet at q = 0"),
+                         HandleAxis::Horizontal)},
+                 {{"arrangement", "Arrangement", {"attract", "repel"}, "attract"}},
+                 false, false, false, makeMagnets});
+
+    c.push_back(
+        {"zero_length_spring", "Zero-length spring",
+         "LaCoste suspension: boom at angle θ held by a (near) zero-length spring",
+         Role::Original,
+         {logScale(P("stiffness", "Stiffness", "N/m", Stiffness, 1000, Positive, "Spring rate k")),
+          opt(P("free_length", "Free length", "m", Length, 0.0, NonNegative,
+                "Unloaded length L0 (0 = ideal zero-length spring)")),
+          P("anchor_radius", "Anchor radius", "m", Length, 0.2, Positive,
+            "Distance a of the spring's fixed point from the hinge"),
+          opt(P("anchor_tilt", "Anchor tilt", "rad", Angle, 0.0, Any,
+                "Angle β of the anchor from the vertical towards the payload")),
+          P("attach_radius", "Attach radius", "m", Length, 0.2, Positive,
+            "Distance b of the spring's attachment along the boom")},
+         {}, false, false, false, makeZeroLengthSpring});
+
+    c.push_back({"polynomial", "Polynomial",
+                 "Fitted characteristic F = k1 q + k2 q² + k3 q³ + k5 q⁵", Role::Either,
+                 {opt(P("k1", "k1", "N/m", Coefficient, 1000, Any, "Linear stiffness")),
+                  opt(P("k2", "k2", "N/m²", Coefficient, 0, Any, "Quadratic force coefficient")),
+                  opt(P("k3", "k3", "N/m³", Coefficient, 0, Any, "Cubic force coefficient")),
+                  opt(P("k5", "k5", "N/m⁵", Coefficient, 0, Any, "Quintic force coefficient"))},
+                 {}, false, false, false, makePolynomial});
+
+    c.push_back({"series", "Series chain",
+                 "Two elements in series through a massless node (e.g. spring + negative "
+                 "stiffness)",
+                 Role::Either, {}, {}, true, false, false, makeSeries});
+
+    c.push_back({"expression", "Expression",
+                 "User formula for the energy U(q) with named constants", Role::Either, {}, {},
+                 false, true, false, makeExpression});
+
+    c.push_back({"force_table", "Force table",
+                 "Measured force-deflection points, monotone cubic interpolation", Role::Either,
+                 {}, {}, false, false, true, makeForceTable});
+    return c;
+}
+
+std::string fmt(double v) {
+    std::ostringstream s;
+    s.precision(12);
+    s << v;
+    return s.str();
+}
+
+} // namespace
+
+const std::vector<ElementType>& elementCatalogue() {
+    static const std::vector<ElementType> catalogue = buildCatalogue();
+    return catalogue;
+}
+
+const ElementType* findElementType(std::string_view type) {
+    for (const auto& t : elementCatalogue())
+        if (t.type == type)
+            return &t;
+    return nullptr;
+}
+
+ElementData defaultElement(std::string_view type) {
+    ElementData e;
+    e.type = std::string(type);
+    const ElementType* t = findElementType(type);
+    if (!t)
+        return e;
+    for (const auto& p : t->params)
+        e.numbers[p.key] = p.defaultValue;
+    for (const auto& c : t->choices)
+        e.choices[c.key] = c.defaultValue;
+    if (type == "linear_spring")
+        e.balance.insert("preload");
+    if (type == "series") {
+        e.children.push_back(defaultElement("linear_spring"));
+        e.children.back().balance.clear();
+        e.children.back().numbers["preload"] = 0;
+        ElementData ns = defaultElement("polynomial");
+        ns.numbers["k1"] = -500;
+        ns.numbers["k3"] = 1e7;
+        e.children.push_back(ns);
+    }
+    if (type == "expression") {
+        e.expression = "0.5*k*q^2";
+        e.constants["k"] = 1000;
+    }
+    if (type == "force_table") {
+        for (int i = -5; i <= 5; ++i) {
+            const double q = 0.01 * i;
+            e.points.push_back({q, 1000 * q + 2e6 * q * q * q});
+        }
+    }
+    return e;
+}
+
+void validateElementData(const ElementData& e, const std::string& path) {
+    const ElementType* t = findElementType(e.type);
+    if (!t)
+        throw DesignError(path + ".type", "unknown element type \"" + e.type + "\"");
+    if (!std::isfinite(e.center))
+        throw DesignError(path + ".center", "must be a finite number");
+    for (const auto& p : t->params) {
+        const std::string ppath = path + "." + p.key;
+        if (e.balance.count(p.key)) {
+            if (!p.balanceAllowed)
+                throw DesignError(ppath, "\"balance\" is not allowed here");
+            continue;
+        }
+        auto it = e.numbers.find(p.key);
+        if (it == e.numbers.end()) {
+            if (p.optional)
+                continue;
+            throw DesignError(ppath, "missing parameter (" + p.label + ", " +
+                                         (p.unit.empty() ? "no unit" : p.unit) + ")");
+        }
+        const double v = it->second;
+        if (!std::isfinite(v))
+            throw DesignError(ppath, "must be a finite number");
+        if (p.integer && v != std::floor(v))
+            throw DesignError(ppath, "must be a whole number, got " + fmt(v));
+        switch (p.bound) {
+        case Bound::Positive:
+            if (!(v > 0))
+                throw DesignError(ppath, "must be positive, got " + fmt(v));
+            break;
+        case Bound::NonNegative:
+            if (!(v >= 0))
+                throw DesignError(ppath, "must not be negative, got " + fmt(v));
+            break;
+        case Bound::AtLeastOne:
+            if (!(v >= 1))
+                throw DesignError(ppath, "must be at least 1, got " + fmt(v));
+            break;
+        case Bound::Any:
+            break;
+        }
+    }
+    for (const auto& c : t->choices) {
+        auto it = e.choices.find(c.key);
+        if (it == e.choices.end())
+            continue; // default applies
+        bool ok = false;
+        std::string list;
+        for (const auto& v : c.values) {
+            ok = ok || v == it->second;
+            list += (list.empty() ? "" : ", ") + v;
+        }
+        if (!ok)
+            throw DesignError(path + "." + c.key,
+                              "expected one of " + list + ", got \"" + it->second + "\"");
+    }
+    if (t->hasChildren) {
+        if (e.children.size() != 2)
+            throw DesignError(path + ".elements",
+                              "a series chain needs exactly two elements, got " +
+                                  std::to_string(e.children.size()));
+        for (std::size_t i = 0; i < e.children.size(); ++i)
+            validateElementData(e.children[i], path + ".elements[" + std::to_string(i) + "]");
+    }
+}
+
+ElementPtr makeElement(const ElementData& e, const ElementContext& ctx, const std::string& path) {
+    validateElementData(e, path);
+    if (!e.balance.empty())
+        throw DesignError(path + "." + *e.balance.begin(),
+                          "\"balance\" must be resolved before the element is built");
+    return findElementType(e.type)->make(e, ctx, path);
+}
+
+} // namespace isolab

@@ -1,0 +1,96 @@
+#pragma once
+/// @file Catalogue.hpp
+/// The element catalogue of SPEC §1.1, declared once: every element type with its parameters
+/// (JSON key, label, unit, default, valid range, scale, drag-handle axis). The same table serves
+/// the file reader/writer, validation messages, the parameter panel, sweep/solve paths and the
+/// drag handles.
+
+#include "model/Element.hpp"
+
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace isolab {
+
+/// Physical quantity of a parameter (drives display units in the GUI).
+enum class Quantity {
+    Dimensionless,
+    Count,
+    Length,
+    Angle,
+    Mass,
+    Force,      ///< N (N·m for rotation)
+    Stiffness,  ///< N/m (N·m/rad for rotation)
+    Pressure,
+    Area,
+    Volume,
+    FlexuralRigidity,
+    MagneticMoment,
+    Coefficient ///< polynomial coefficients: units depend on the power
+};
+
+enum class Bound { Any, Positive, NonNegative, AtLeastOne };
+enum class HandleAxis { None, Horizontal, Vertical };
+
+struct ParamSpec {
+    std::string key;
+    std::string label;
+    std::string unit; ///< SI unit as text, translation coordinate
+    Quantity quantity = Quantity::Dimensionless;
+    double defaultValue = 0.0;
+    Bound bound = Bound::Any;
+    bool logScale = false;      ///< spans decades: log slider
+    bool balanceAllowed = false;///< may be given as "balance"
+    bool integer = false;
+    bool optional = false;      ///< may be omitted (defaultValue used)
+    HandleAxis handle = HandleAxis::None;
+    std::string tooltip;
+};
+
+struct ChoiceSpec {
+    std::string key;
+    std::string label;
+    std::vector<std::string> values;
+    std::string defaultValue;
+};
+
+enum class Role { Original, Added, Either };
+
+/// Factory: builds the element from validated data. `path` names it in error messages.
+using ElementFactory = std::function<ElementPtr(const ElementData&, const ElementContext&,
+                                                const std::string& path)>;
+
+struct ElementType {
+    std::string type;        ///< JSON type name
+    std::string label;       ///< "Oblique springs"
+    std::string description; ///< one line for the palette
+    Role role = Role::Either;
+    std::vector<ParamSpec> params;
+    std::vector<ChoiceSpec> choices;
+    bool hasChildren = false;   ///< series
+    bool hasExpression = false; ///< expression
+    bool hasTable = false;      ///< force_table
+    ElementFactory make;
+
+    const ParamSpec* param(std::string_view key) const;
+    const ChoiceSpec* choice(std::string_view key) const;
+};
+
+/// Every element type of SPEC §1.1 (immutable).
+const std::vector<ElementType>& elementCatalogue();
+/// nullptr when unknown.
+const ElementType* findElementType(std::string_view type);
+
+/// An element of the given type with its default parameters (for the GUI palette and tests).
+ElementData defaultElement(std::string_view type);
+
+/// Checks an element's parameters against its table: presence, bounds, finiteness, choices.
+/// Throws DesignError naming `path.key`.
+void validateElementData(const ElementData& e, const std::string& path);
+
+/// Builds an element (validated) or throws DesignError.
+ElementPtr makeElement(const ElementData& e, const ElementContext& ctx, const std::string& path);
+
+} // namespace isolab

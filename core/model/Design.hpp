@@ -1,0 +1,103 @@
+#pragma once
+/// @file Design.hpp
+/// The design as a plain value: what a project file holds, in SI units.
+
+#include <array>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace isolab {
+
+/// Kind of generalized coordinate q.
+enum class Coordinate { Translation, Rotation };
+/// Whether the payload weight acts along q.
+enum class Orientation { Vertical, Horizontal };
+
+struct Payload {
+    double mass = 1.0;                           ///< kg
+    Coordinate coordinate = Coordinate::Translation;
+    Orientation orientation = Orientation::Vertical;
+    double arm = 1.0;                            ///< m, rotation only: payload distance from the hinge
+};
+
+/// One element of the original or added system, as stored in a file.
+struct ElementData {
+    std::string type;                            ///< catalogue type name, e.g. "linear_spring"
+    std::string name;                            ///< optional user label
+    double center = 0.0;                         ///< the element's own zero, in q units
+    bool enabled = true;
+    std::map<std::string, double> numbers;       ///< numeric parameters by JSON key (SI)
+    std::set<std::string> balance;               ///< keys given as "balance" (solved on build)
+    std::map<std::string, std::string> choices;  ///< enumerated parameters, e.g. arrangement
+    std::vector<ElementData> children;           ///< `series`: its two elements
+    std::string expression;                      ///< `expression`: energy in q
+    std::map<std::string, double> constants;     ///< `expression`: named constants
+    std::vector<std::array<double, 2>> points;   ///< `force_table`: [q, F] pairs
+    std::string pointsFile;                      ///< `force_table`: CSV path as written in the file
+
+    double number(const std::string& key, double fallback = 0.0) const {
+        auto it = numbers.find(key);
+        return it == numbers.end() ? fallback : it->second;
+    }
+    std::string choice(const std::string& key, const std::string& fallback = {}) const {
+        auto it = choices.find(key);
+        return it == choices.end() ? fallback : it->second;
+    }
+    bool operator==(const ElementData&) const = default;
+};
+
+enum class RecenterMode { None, Continuous, Ratchet };
+struct Recenter {
+    RecenterMode mode = RecenterMode::None;
+    double step = 0.005;
+    bool operator==(const Recenter&) const = default;
+};
+
+struct Excitation {
+    double amplitude = 0.002;  ///< base amplitude Y, q units
+    double fMin = 0.2;         ///< Hz
+    double fMax = 20.0;        ///< Hz
+    int points = 200;
+    bool operator==(const Excitation&) const = default;
+};
+
+/// The whole design. Values are SI. A Design may be invalid; `Model::build` validates it.
+struct Design {
+    std::string title;
+    std::string description;
+    Payload payload;
+    double gravity = 9.81;
+    double viscousDamping = 0.0;  ///< c, N·s/m (or N·m·s/rad)
+    std::vector<ElementData> original;
+    std::vector<ElementData> added;
+    Recenter recenter;
+    double operatingPoint = 0.0;
+    std::array<double, 2> range{-0.05, 0.05};
+    Excitation excitation;
+
+    bool operator==(const Design&) const = default;
+};
+
+inline bool operator==(const Payload& a, const Payload& b) {
+    return a.mass == b.mass && a.coordinate == b.coordinate && a.orientation == b.orientation &&
+           a.arm == b.arm;
+}
+
+/// A problem with the design, named by its JSON path (e.g. "added[0].stiffness").
+class DesignError : public std::runtime_error {
+public:
+    DesignError(std::string path, const std::string& message)
+        : std::runtime_error(path.empty() ? message : path + ": " + message),
+          m_path(std::move(path)), m_message(message) {}
+    const std::string& path() const { return m_path; }
+    const std::string& message() const { return m_message; }
+
+private:
+    std::string m_path;
+    std::string m_message;
+};
+
+} // namespace isolab

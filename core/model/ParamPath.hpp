@@ -1,0 +1,23 @@
+#pragma once
+/// @file ParamPath.hpp
+/// Numeric parameters named by their JSON path, e.g. "added[0].stiffness", "payload.mass",
+/// "original[1].elements[0].stiffness", "added[0].center", "added[0].constants.k".
+/// Used by sweep, solve, the parameter panel and the drag handles.
+
+#include "model/Design.hpp"
+
+#include <string>
+#include <vector>
+
+namespace isolab {
+
+/// Value at path; throws DesignError(path, …) when the path names nothing numeric.
+double getParameter(const Design& d, const std::string& path);
+/// Sets the value at path (the parameter stops being "balance"); throws DesignError.
+void setParameter(Design& d, const std::string& path, double value);
+/// Whether the parameter at path is currently "balance".
+bool isBalanced(const Design& d, const std::string& path);
+/// Every numeric parameter path of the design (for pickers).
+std::vector<std::string> parameterPaths(const Design& d);
+
+} // namespace isolab

@@ -1,0 +1,9 @@
+# Packaging (CPack DEB and TGZ).
+set(CPACK_PACKAGE_NAME "isolab")
+set(CPACK_PACKAGE_VENDOR "Isolab")
+set(CPACK_PACKAGE_CONTACT "Isolab developers <isolab@example.invalid>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_GENERATOR "DEB;TGZ")
+set(CPACK_DEBIAN_PACKAGE_SECTION "science")
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+include(CPack)

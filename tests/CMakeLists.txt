@@ -1,0 +1,23 @@
+# One test executable per tests/<folder>/test_*.cpp; ctest discovers each.
+function(isolab_add_tests folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.cpp)
+  foreach(src ${sources})
+    get_filename_component(name ${src} NAME_WE)
+    set(target ${folder}_${name})
+    add_executable(${target} ${src})
+    set_target_properties(${target} PROPERTIES AUTOMOC ON)
+    target_link_libraries(${target} PRIVATE ${ARGN} Qt6::Test isolab_warnings)
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(${target} PRIVATE
+      ISOLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+      ISOLAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples"
+      ISOLAB_EXE="$<TARGET_FILE:isolab>")
+    add_test(NAME ${target} COMMAND ${target})
+    set_tests_properties(${target} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)
+  endforeach()
+endfunction()
+
+isolab_add_tests(core isolab_core)
+isolab_add_tests(app isolab_app)
+isolab_add_tests(widgets isolab_widgets)
+isolab_add_tests(cli isolab_app)

@@ -1,0 +1,28 @@
+#include "PlotStyle.h"
+
+#include <qcustomplot.h>
+
+namespace isolab::plot {
+
+// Colour-blind-safe (Okabe-Ito): blue original, vermillion added, black total.
+QColor originalColor() { return QColor(0, 114, 178); }
+QColor addedColor() { return QColor(213, 94, 0); }
+QColor totalColor() { return QColor(20, 20, 20); }
+QColor stableColor() { return QColor(0, 158, 115); }
+QColor unstableColor() { return QColor(204, 0, 0); }
+
+void applyStyle(QCustomPlot* plot) {
+    QFont f = plot->font();
+    f.setPointSizeF(9.5);
+    for (QCPAxis* ax : {plot->xAxis, plot->yAxis}) {
+        ax->setTickLabelFont(f);
+        ax->setLabelFont(f);
+        ax->grid()->setPen(QPen(QColor(220, 220, 220), 0, Qt::DotLine));
+        ax->grid()->setSubGridVisible(false);
+    }
+    plot->legend->setFont(f);
+    plot->legend->setBrush(QColor(255, 255, 255, 220));
+    plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+}
+
+} // namespace isolab::plot
