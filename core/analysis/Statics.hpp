@@ -1,0 +1,85 @@
+#pragma once
+/// @file Statics.hpp
+/// Static analysis of a model (SPEC §1.2): curves, equilibria and their stability, the
+/// operating point with its linear natural frequency, the potential well, the QZS band and the
+/// Duffing (Taylor) coefficients.
+
+#include "model/Model.hpp"
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace isolab {
+
+struct Curve {
+    std::vector<double> q, U, F, K;
+};
+/// U, F, K of the original system (with payload weight), the added system and the total.
+struct Curves {
+    Curve original, added, total;
+};
+
+/// Samples the three potentials at `points` equally spaced q over the design range.
+Curves computeCurves(const Model& model, int points = 1001);
+
+struct Equilibrium {
+    double q = 0;
+    double stiffness = 0; ///< K = U'' of the total potential
+    bool stable = false;
+    bool neutral = false; ///< |K| below 1e-9 of the stiffness scale
+    /// Why it is not simply what K says: indifferent interval, unstable internal node, inflection.
+    std::string reason;
+    /// For an indifferent equilibrium (F ≡ 0 over an interval): the interval.
+    std::optional<std::array<double, 2>> interval;
+};
+
+struct OperatingPoint {
+    double q = 0;
+    double stiffness = 0;
+    double inertia = 0;
+    double fnHz = 0; ///< √(K/A)/2π; 0 for a quartic (exact QZS) well
+};
+
+/// The potential well around the operating point.
+struct Well {
+    double depthJ = 0;          ///< energy barrier to the nearest saddle or range end
+    double escapeAmplitude = 0; ///< largest amplitude (upper turning point − q_op) that stays in
+    double barrierQ = 0;        ///< where the barrier is (saddle or range end)
+    bool barrierIsRangeEnd = false;
+};
+
+struct QzsBand {
+    double lo = 0, hi = 0;
+};
+
+/// F(q_op + z) − F(q_op) ≈ k1 z + k2 z² + k3 z³.
+struct TaylorCoefficients {
+    double k1 = 0, k2 = 0, k3 = 0;
+};
+
+/// The stability badge of the results panel.
+enum class StabilityClass { Stable, Neutral, Unstable, Bistable };
+
+struct StaticResult {
+    std::vector<Equilibrium> equilibria;
+    std::optional<OperatingPoint> operatingPoint;
+    std::string operatingPointReason; ///< set when operatingPoint is empty
+    std::optional<Well> well;
+    std::optional<QzsBand> qzsBand;
+    std::optional<TaylorCoefficients> taylor;
+    StabilityClass stability = StabilityClass::Unstable;
+};
+
+/// Everything of SPEC §1.2 that needs no time integration and no period integral.
+/// Cheap: meant to run on every mouse move.
+StaticResult analyzeStatics(const Model& model);
+
+/// Linear natural frequency of the original system alone (the design with its added system
+/// removed, "balance" re-solved), or nullopt with a reason when it has no stable equilibrium.
+std::optional<OperatingPoint> originalAlone(const Design& design, std::string* reason = nullptr);
+
+const char* toString(StabilityClass s);
+
+} // namespace isolab
