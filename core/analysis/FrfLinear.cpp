@@ -1,0 +1,109 @@
+// Closed-form linear transmissibility at the operating point, the frequency grid and dispatch.
+#include "analysis/Dynamics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace isolab {
+
+std::vector<double> frequencyGrid(const Design& design) {
+    const Excitation& e = design.excitation;
+    std::vector<double> f;
+    if (e.points <= 0 || !(e.fMin > 0) || !(e.fMax > 0))
+        return f;
+    if (e.points == 1 || e.fMax == e.fMin)
+        return {e.fMin};
+    f.reserve(static_cast<std::size_t>(e.points));
+    const double l0 = std::log(e.fMin), l1 = std::log(e.fMax);
+    for (int i = 0; i < e.points; ++i)
+        f.push_back(std::exp(l0 + (l1 - l0) * i / (e.points - 1)));
+    // Exact end points: log/exp round-off would otherwise move f_max by an ulp or two.
+    f.front() = e.fMin;
+    f.back() = e.fMax;
+    return f;
+}
+
+FrfResult linearFrf(const Model& model, const StaticResult& statics, const FrfOptions& options) {
+    FrfResult r;
+    r.method = FrfMethod::Linear;
+    r.hasUp = true;
+    r.hasDown = false;
+    r.up.frequencyHz =
+        options.frequenciesHz.empty() ? frequencyGrid(model.design()) : options.frequenciesHz;
+    if (!statics.operatingPoint) {
+        r.status = "unstable";
+        r.reason = statics.operatingPointReason.empty() ? "no stable operating point"
+                                                        : statics.operatingPointReason;
+        r.up.frequencyHz.clear();
+        return r;
+    }
+    const double K = statics.operatingPoint->stiffness;
+    const double A = statics.operatingPoint->inertia;
+    const double c = model.design().viscousDamping;
+    // Dimensional form T² = (K² + (cω)²)/((K − Aω²)² + (cω)²): identical to the r, ζ form but
+    // also defined for a quartic (K = 0) well, where ζ and r are infinite.
+    for (double f : r.up.frequencyHz) {
+        const double w = 2 * std::numbers::pi * f;
+        const double cw = c * w;
+        const double den = (K - A * w * w) * (K - A * w * w) + cw * cw;
+        const double T = den > 0 ? std::sqrt((K * K + cw * cw) / den)
+                                 : std::numeric_limits<double>::infinity();
+        r.up.transmissibility.push_back(T);
+        // A linear steady state is a pure sine: the peak-to-peak ratio equals T.
+        r.up.peakToPeak.push_back(T);
+        r.up.converged.push_back(true);
+    }
+    if (K > 0 && A > 0) {
+        const double fn = std::sqrt(K / A) / (2 * std::numbers::pi);
+        const double zeta = c / (2 * std::sqrt(K * A));
+        r.summary.isolationOnsetHz = std::numbers::sqrt2 * fn;
+        if (zeta > 0) {
+            // dT²/dr = 0 ⇔ 2ζ²r⁴ + r² − 1 = 0 ⇒ r² = (√(1+8ζ²) − 1)/(4ζ²).
+            const double rp = std::sqrt(std::sqrt(1 + 8 * zeta * zeta) - 1) / (2 * zeta);
+            const double tz = 2 * zeta * rp;
+            r.summary.peakFrequencyHz = fn * rp;
+            r.summary.peakTransmissibility =
+                std::sqrt((1 + tz * tz) / ((1 - rp * rp) * (1 - rp * rp) + tz * tz));
+        } else {
+            // Undamped: the peak is at fn and unbounded; no finite T to report.
+            r.summary.peakFrequencyHz = fn;
+        }
+    } else {
+        r.reason = "zero linear stiffness at the operating point: no linear resonance";
+    }
+    return r;
+}
+
+FrfResult computeFrf(const Model& model, const StaticResult& statics, const FrfOptions& options,
+                     const Progress& progress) {
+    switch (options.method) {
+    case FrfMethod::Linear:
+        return linearFrf(model, statics, options);
+    case FrfMethod::Time:
+        return timeFrf(model, statics, options, progress);
+    case FrfMethod::HarmonicBalance:
+        break;
+    }
+    FrfResult r;
+    r.method = FrfMethod::HarmonicBalance;
+    r.hasUp = false;
+    r.status = "not available";
+    r.reason = "harmonic balance is not implemented yet";
+    return r;
+}
+
+const char* toString(FrfMethod m) {
+    switch (m) {
+    case FrfMethod::Linear:
+        return "linear";
+    case FrfMethod::Time:
+        return "time";
+    case FrfMethod::HarmonicBalance:
+        return "hb";
+    }
+    return "linear";
+}
+
+} // namespace isolab
