@@ -21,3 +21,11 @@ isolab_add_tests(core isolab_core)
 isolab_add_tests(app isolab_app)
 isolab_add_tests(widgets isolab_widgets)
 isolab_add_tests(cli isolab_app)
+
+# Packaging: cpack from this build tree into a temporary folder, then checks the .deb and
+# .tar.gz (files, Depends, desktop entry, MIME, metainfo, icons, the packaged binary runs).
+# Needs only the isolab target built. Skipped (77) where dpkg-deb or a validator is missing.
+add_test(NAME installer_package
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installer/test_package.sh
+                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION} ${CMAKE_CPACK_COMMAND})
+set_tests_properties(installer_package PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
