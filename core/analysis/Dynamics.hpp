@@ -26,6 +26,8 @@ struct FrfOptions {
     double odeAbsTol = 1e-12; ///< scaled by the amplitude
     int maxPeriods = 4000;    ///< per frequency, then the point is flagged "not converged"
     bool parallel = true;     ///< up and down sweeps on two threads
+    /// Wall-clock guard for the whole computation; then status "timeout" (never a hang).
+    double maxWallSeconds = 120;
 };
 
 struct FrfBranch {

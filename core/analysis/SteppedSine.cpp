@@ -1,21 +1,521 @@
-// Stepped-sine time-domain transmissibility (placeholder until the integrator lands).
+// Stepped-sine time-domain transmissibility (SPEC §1.2 `frf`, method `time`).
+//
+// Each frequency is integrated whole period by whole period from the state the previous
+// frequency ended in, until the fundamental of the absolute displacement stops changing. Every
+// frequency starts at t = 0, where y = 0: the switch happens at a whole period, so the forcing
+// is continuous in value and only its frequency changes.
 #include "analysis/Dynamics.hpp"
+#include "analysis/DynamicsInternal.hpp"
+
+#include <boost/numeric/odeint.hpp>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <future>
+#include <limits>
+#include <mutex>
+#include <numbers>
 
 namespace isolab {
+namespace {
 
-FrfResult timeFrf(const Model&, const StaticResult&, const FrfOptions&, const Progress&) {
-    FrfResult r;
-    r.method = FrfMethod::Time;
-    r.status = "not available";
-    r.reason = "time-domain FRF not implemented yet";
-    return r;
+namespace odeint = boost::numeric::odeint;
+using State = std::array<double, 2>; // z, z'
+using Clock = std::chrono::steady_clock;
+
+constexpr int kSamplesPerPeriod = 64; // trapezoid rule on a periodic signal: spectral accuracy
+constexpr int kMinPeriods = 3;
+constexpr int kCalmPeriodsNeeded = 2; // a beating transient can look still for one period
+constexpr long kMaxStepsPerPeriod = 200000;
+
+enum class Outcome { Converged, NotConverged, Escaped, Cancelled, Timeout, Failed };
+
+struct PointResult {
+    Outcome outcome = Outcome::Failed;
+    double transmissibility = 0;
+    double peakToPeak = 0;
+    double escapeQ = 0;
+    std::string failure;
+};
+
+/// A z'' + c z' + F(q_op + z) − F(q_op) = A Y ω² sin ωt.
+struct Forced {
+    const Model* model;
+    const detail::WellBounds* bounds;
+    double qOp, fOp, A, c, Y, w;
+    void operator()(const State& s, State& d, double t) const {
+        const double f = detail::forceExtended(*model, *bounds, qOp + s[0]) - fOp;
+        d[0] = s[1];
+        d[1] = (A * Y * w * w * std::sin(w * t) - c * s[1] - f) / A;
+    }
+};
+
+/// Refines a sampled extremum by the parabola through it and its two neighbours (periodic).
+double refinedExtremum(const std::array<double, kSamplesPerPeriod>& x, int i) {
+    const double a = x[(i + kSamplesPerPeriod - 1) % kSamplesPerPeriod], b = x[i],
+                 c = x[(i + 1) % kSamplesPerPeriod];
+    const double den = a - 2 * b + c;
+    if (den == 0)
+        return b;
+    return b - 0.125 * (c - a) * (c - a) / den;
 }
 
-FreeResponse freeResponse(const Model&, const StaticResult&, double, double, int,
-                          const Progress&) {
-    FreeResponse r;
-    r.status = "not available";
-    r.reason = "free response not implemented yet";
+/// Everything one sweep or one refinement needs; copies are independent (one per thread).
+class Integrator {
+public:
+    Integrator(const Model& model, const StaticResult& statics, const FrfOptions& options,
+               const Progress& progress, Clock::time_point deadline)
+        : m_model(&model), m_bounds(detail::wellBounds(model, statics)),
+          m_qOp(statics.operatingPoint->q), m_A(statics.operatingPoint->inertia),
+          m_c(model.design().viscousDamping),
+          m_Y(options.amplitude > 0 ? options.amplitude : model.design().excitation.amplitude),
+          m_options(options), m_progress(progress), m_deadline(deadline) {
+        m_fOp = model.eval(Group::Total, m_qOp).F;
+        for (int j = 0; j < kSamplesPerPeriod; ++j) {
+            const double ph = 2 * std::numbers::pi * j / kSamplesPerPeriod;
+            m_cos[static_cast<std::size_t>(j)] = std::cos(ph);
+            m_sin[static_cast<std::size_t>(j)] = std::sin(ph);
+        }
+    }
+
+    double amplitude() const { return m_Y; }
+
+    /// The linear steady state at f (relative coordinate, at t = 0): a start with little
+    /// transient for the first frequency of a sweep.
+    State linearStart(double f, double K) const {
+        const double w = 2 * std::numbers::pi * f;
+        const std::complex<double> Z =
+            m_A * w * w * m_Y / std::complex<double>(K - m_A * w * w, m_c * w);
+        if (!std::isfinite(Z.real()) || !std::isfinite(Z.imag()))
+            return {0.0, 0.0};
+        State s{Z.imag(), w * Z.real()};
+        if (!m_bounds.inside(m_qOp + s[0]))
+            s = {0.0, 0.0};
+        return s;
+    }
+
+    /// Integrates at frequency f from `s` (at t = 0) until the fundamental is steady; on return
+    /// `s` holds the state at the end of the last whole period.
+    PointResult solve(double f, State& s) const {
+        PointResult r;
+        const double w = 2 * std::numbers::pi * f;
+        const double P = 1.0 / f;
+        const Forced sys{m_model, &m_bounds, m_qOp, m_fOp, m_A, m_c, m_Y, w};
+        auto stepper = odeint::make_dense_output(m_options.odeAbsTol * m_Y, m_options.odeRelTol,
+                                                 odeint::runge_kutta_dopri5<State>());
+        stepper.initialize(s, 0.0, P / 50);
+        std::array<double, kSamplesPerPeriod> x{};
+        State tmp{};
+        double prevAmp = -1;
+        int calm = 0;
+        long steps = 0;
+        const int maxPeriods = std::max(kMinPeriods + 1, m_options.maxPeriods);
+        try {
+            for (int k = 0; k < maxPeriods; ++k) {
+                long periodSteps = 0;
+                for (int j = 0; j <= kSamplesPerPeriod; ++j) {
+                    const double tj = P * (k + static_cast<double>(j) / kSamplesPerPeriod);
+                    while (stepper.current_time() < tj) {
+                        stepper.do_step(sys);
+                        const double q = m_qOp + stepper.current_state()[0];
+                        if (!m_bounds.inside(q) || !std::isfinite(q)) {
+                            r.outcome = Outcome::Escaped;
+                            r.escapeQ = std::isfinite(q) ? q : m_bounds.hi;
+                            return r;
+                        }
+                        if (m_progress.cancelled()) {
+                            r.outcome = Outcome::Cancelled;
+                            return r;
+                        }
+                        if ((++steps & 63) == 0 && Clock::now() > m_deadline) {
+                            r.outcome = Outcome::Timeout;
+                            return r;
+                        }
+                        if (++periodSteps > kMaxStepsPerPeriod) {
+                            r.outcome = Outcome::Failed;
+                            r.failure = "the step size collapsed";
+                            return r;
+                        }
+                    }
+                    stepper.calc_state(tj, tmp);
+                    if (j == kSamplesPerPeriod)
+                        s = tmp; // state at the period's end: where the next period (or f) starts
+                    else
+                        x[static_cast<std::size_t>(j)] =
+                            tmp[0] + m_Y * m_sin[static_cast<std::size_t>(j)];
+                }
+                // Fourier coefficients of x = z + y over this whole period.
+                double a = 0, b = 0;
+                int imax = 0, imin = 0;
+                for (int j = 0; j < kSamplesPerPeriod; ++j) {
+                    const auto u = static_cast<std::size_t>(j);
+                    a += x[u] * m_cos[u];
+                    b += x[u] * m_sin[u];
+                    if (x[u] > x[static_cast<std::size_t>(imax)])
+                        imax = j;
+                    if (x[u] < x[static_cast<std::size_t>(imin)])
+                        imin = j;
+                }
+                const double amp = 2.0 / kSamplesPerPeriod * std::hypot(a, b);
+                r.transmissibility = amp / m_Y;
+                r.peakToPeak = (refinedExtremum(x, imax) - refinedExtremum(x, imin)) / (2 * m_Y);
+                const double floor = 1e-12 * m_Y; // an (almost) zero response is steady too
+                if (k > 0 && std::abs(amp - prevAmp) <= m_options.steadyTol * amp + floor)
+                    ++calm;
+                else
+                    calm = 0;
+                prevAmp = amp;
+                if (k + 1 >= kMinPeriods && calm >= kCalmPeriodsNeeded) {
+                    r.outcome = Outcome::Converged;
+                    return r;
+                }
+            }
+        } catch (const std::exception& e) { // odeint: step-size adjustment failed
+            r.outcome = Outcome::Failed;
+            r.failure = e.what();
+            return r;
+        }
+        r.outcome = Outcome::NotConverged;
+        return r;
+    }
+
+    const detail::WellBounds& bounds() const { return m_bounds; }
+
+private:
+    const Model* m_model;
+    detail::WellBounds m_bounds;
+    double m_qOp, m_fOp = 0, m_A, m_c, m_Y;
+    FrfOptions m_options;
+    Progress m_progress;
+    Clock::time_point m_deadline;
+    std::array<double, kSamplesPerPeriod> m_cos{}, m_sin{};
+};
+
+struct Sweep {
+    FrfBranch branch; ///< in sweep order
+    std::vector<State> states;
+    Outcome stop = Outcome::Converged; ///< why it ended early, or Converged
+    double stopHz = 0;
+    double escapeQ = 0;
+    std::string failure;
+};
+
+/// Thread-safe progress over both sweeps.
+class SharedProgress {
+public:
+    SharedProgress(const Progress& p, std::size_t total) : m_p(p), m_total(total) {}
+    void step() {
+        std::lock_guard lock(m_mutex);
+        ++m_done;
+        if (m_total > 0)
+            m_p(std::min(1.0, static_cast<double>(m_done) / static_cast<double>(m_total)));
+    }
+
+private:
+    const Progress& m_p;
+    std::size_t m_total, m_done = 0;
+    std::mutex m_mutex;
+};
+
+Sweep runSweep(const Integrator& integ, const std::vector<double>& f, double K,
+               SharedProgress& progress) {
+    Sweep sw;
+    if (f.empty())
+        return sw;
+    State s = integ.linearStart(f.front(), K);
+    for (double fi : f) {
+        const PointResult p = integ.solve(fi, s);
+        if (p.outcome != Outcome::Converged && p.outcome != Outcome::NotConverged) {
+            sw.stop = p.outcome;
+            sw.stopHz = fi;
+            sw.escapeQ = p.escapeQ;
+            sw.failure = p.failure;
+            return sw;
+        }
+        sw.branch.frequencyHz.push_back(fi);
+        sw.branch.transmissibility.push_back(p.transmissibility);
+        sw.branch.peakToPeak.push_back(p.peakToPeak);
+        sw.branch.converged.push_back(p.outcome == Outcome::Converged);
+        sw.states.push_back(s);
+        progress.step();
+    }
+    return sw;
+}
+
+struct Jump {
+    double hz = 0;
+    bool down = false;         ///< T falls across it (in sweep order): off the resonant branch
+    double lastOnBranchT = 0;  ///< T just before it, on the branch the sweep came along
+    double lastOnBranchHz = 0;
+};
+
+/// Bisection on frequency between sweep points i and i+1, continuing from the state before
+/// the jump. Returns nothing when the gap closes as the bracket shrinks (a steep but continuous
+/// curve, not a jump) or when the computation stopped.
+std::optional<Jump> refineJump(const Integrator& integ, const Sweep& sw, std::size_t i) {
+    double from = sw.branch.frequencyHz[i], to = sw.branch.frequencyHz[i + 1];
+    double tFrom = sw.branch.transmissibility[i], tTo = sw.branch.transmissibility[i + 1];
+    const double gap0 = std::abs(std::log(tTo / tFrom));
+    State s = sw.states[i];
+    while (std::abs(to / from - 1) > 1e-3) {
+        const double mid = std::sqrt(from * to);
+        State trial = s;
+        const PointResult p = integ.solve(mid, trial);
+        if (p.outcome == Outcome::Cancelled || p.outcome == Outcome::Timeout)
+            return std::nullopt;
+        const bool escaped = p.outcome == Outcome::Escaped || p.outcome == Outcome::Failed;
+        const double tm = p.transmissibility;
+        if (!escaped && std::abs(std::log(tm / tFrom)) < std::abs(std::log(tm / tTo))) {
+            from = mid; // still on the branch the sweep came along
+            tFrom = tm;
+            s = trial;
+        } else {
+            to = mid;
+            if (!escaped)
+                tTo = tm;
+        }
+    }
+    const double gap = std::abs(std::log(tTo / tFrom));
+    if (!(gap > 0.3 * gap0 && gap > 0.03))
+        return std::nullopt;
+    Jump j;
+    j.hz = std::sqrt(from * to);
+    j.down = tTo < tFrom;
+    j.lastOnBranchT = tFrom;
+    j.lastOnBranchHz = from;
+    return j;
+}
+
+/// Grid intervals that look like jumps: the neighbouring-point change in log T well above the
+/// neighbours' changes. When the other sweep is known, only where the two disagree (hysteresis).
+std::vector<std::size_t> jumpCandidates(const FrfBranch& b, const FrfBranch* other) {
+    const auto& T = b.transmissibility;
+    const std::size_t n = T.size();
+    std::vector<std::pair<double, std::size_t>> c;
+    if (n < 2)
+        return {};
+    std::vector<double> d(n - 1);
+    for (std::size_t i = 0; i + 1 < n; ++i)
+        d[i] = std::abs(std::log(T[i + 1] / T[i]));
+    auto differs = [&](double f, double t) {
+        if (!other)
+            return true;
+        const auto& of = other->frequencyHz;
+        for (std::size_t k = 0; k < of.size(); ++k)
+            if (of[k] == f)
+                return std::abs(std::log(other->transmissibility[k] / t)) > 1e-3;
+        return true; // the other sweep stopped before f: no evidence against
+    };
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+        const double left = i > 0 ? d[i - 1] : 0.0, right = i + 2 < n ? d[i + 1] : 0.0;
+        if (d[i] > 0.05 && d[i] > 2 * std::min(left, right) &&
+            (differs(b.frequencyHz[i], T[i]) || differs(b.frequencyHz[i + 1], T[i + 1])))
+            c.emplace_back(d[i], i);
+    }
+    std::sort(c.begin(), c.end(), [](auto& x, auto& y) { return x.first > y.first; });
+    std::vector<std::size_t> out;
+    for (std::size_t k = 0; k < c.size() && k < 3; ++k)
+        out.push_back(c[k].second);
+    return out;
+}
+
+std::vector<Jump> refineAll(const Integrator& integ, const Sweep& sw, const FrfBranch* other) {
+    std::vector<Jump> out;
+    for (std::size_t i : jumpCandidates(sw.branch, other))
+        if (auto j = refineJump(integ, sw, i))
+            out.push_back(*j);
+    return out;
+}
+
+FrfBranch ascending(FrfBranch b) {
+    if (b.frequencyHz.size() > 1 && b.frequencyHz.front() > b.frequencyHz.back()) {
+        std::reverse(b.frequencyHz.begin(), b.frequencyHz.end());
+        std::reverse(b.transmissibility.begin(), b.transmissibility.end());
+        std::reverse(b.peakToPeak.begin(), b.peakToPeak.end());
+        std::reverse(b.converged.begin(), b.converged.end());
+    }
+    return b;
+}
+
+std::string hz(double f) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.4g Hz", f);
+    return buf;
+}
+
+/// Peak and isolation onset from a branch (ascending frequency), with the jumps for a peak
+/// that sits on a fold.
+void summarize(FrfResult& r, const std::vector<Jump>& jumps) {
+    const FrfBranch& b = r.hasUp && !r.up.frequencyHz.empty() ? r.up : r.down;
+    const auto& f = b.frequencyHz;
+    const auto& T = b.transmissibility;
+    double pf = 0, pt = -1;
+    std::size_t ip = 0;
+    auto consider = [&](const FrfBranch& br) {
+        for (std::size_t i = 0; i < br.frequencyHz.size(); ++i)
+            if (br.transmissibility[i] > pt) {
+                pt = br.transmissibility[i];
+                pf = br.frequencyHz[i];
+            }
+    };
+    if (r.hasUp)
+        consider(r.up);
+    if (r.hasDown)
+        consider(r.down);
+    if (pt < 0)
+        return;
+    bool onFold = false;
+    for (const Jump& j : jumps)
+        if (j.down && j.lastOnBranchT >= pt) {
+            pt = j.lastOnBranchT;
+            pf = j.lastOnBranchHz;
+            onFold = true;
+        }
+    if (!onFold) {
+        // Interpolate the maximum with a parabola in (ln f, T) through the best grid point.
+        const FrfBranch& src = [&]() -> const FrfBranch& {
+            for (const FrfBranch* br : {&r.up, &r.down})
+                for (std::size_t i = 0; i < br->frequencyHz.size(); ++i)
+                    if (br->frequencyHz[i] == pf && br->transmissibility[i] == pt)
+                        return *br;
+            return b;
+        }();
+        const auto& sf = src.frequencyHz;
+        const auto& sT = src.transmissibility;
+        std::size_t k = static_cast<std::size_t>(std::find(sf.begin(), sf.end(), pf) - sf.begin());
+        if (k > 0 && k + 1 < sf.size()) {
+            const double x0 = std::log(sf[k - 1]), x1 = std::log(sf[k]), x2 = std::log(sf[k + 1]);
+            const double y0 = sT[k - 1], y1 = sT[k], y2 = sT[k + 1];
+            const double d01 = (y1 - y0) / (x1 - x0), d12 = (y2 - y1) / (x2 - x1);
+            const double a = (d12 - d01) / (x2 - x0);
+            if (a < 0) {
+                const double xv = 0.5 * (x0 + x1) - d01 / (2 * a);
+                if (xv > x0 && xv < x2) {
+                    pf = std::exp(xv);
+                    pt = y1 + d01 * (xv - x1) + a * (xv - x0) * (xv - x1);
+                    pt = std::max(pt, y1);
+                }
+            }
+        }
+    }
+    r.summary.peakFrequencyHz = pf;
+    r.summary.peakTransmissibility = pt;
+    ip = static_cast<std::size_t>(std::lower_bound(f.begin(), f.end(), pf) - f.begin());
+    for (std::size_t i = std::max<std::size_t>(ip, 1); i < f.size(); ++i) {
+        if (T[i] < 1 && T[i - 1] >= 1) {
+            // Linear in (ln f, ln T) between the two points around T = 1.
+            const double u = std::log(T[i - 1]) / (std::log(T[i - 1]) - std::log(T[i]));
+            double onset = std::exp(std::log(f[i - 1]) + u * (std::log(f[i]) - std::log(f[i - 1])));
+            for (const Jump& j : jumps) // a jump from above 1 to below 1: the onset is the jump
+                if (j.hz > f[i - 1] && j.hz < f[i])
+                    onset = j.hz;
+            r.summary.isolationOnsetHz = std::max(onset, pf);
+            break;
+        }
+    }
+}
+
+} // namespace
+
+FrfResult timeFrf(const Model& model, const StaticResult& statics, const FrfOptions& options,
+                  const Progress& progress) {
+    FrfResult r;
+    r.method = FrfMethod::Time;
+    r.hasUp = options.direction != SweepDirection::Down;
+    r.hasDown = options.direction != SweepDirection::Up;
+    if (!statics.operatingPoint) {
+        r.status = "unstable";
+        r.reason = statics.operatingPointReason.empty() ? "no stable operating point"
+                                                        : statics.operatingPointReason;
+        return r;
+    }
+    std::vector<double> f =
+        options.frequenciesHz.empty() ? frequencyGrid(model.design()) : options.frequenciesHz;
+    f.erase(std::remove_if(f.begin(), f.end(), [](double x) { return !(x > 0) || !std::isfinite(x); }),
+            f.end());
+    std::sort(f.begin(), f.end());
+    f.erase(std::unique(f.begin(), f.end()), f.end());
+    std::vector<double> fDown(f.rbegin(), f.rend());
+
+    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                             std::chrono::duration<double>(options.maxWallSeconds));
+    const Integrator integ(model, statics, options, progress, deadline);
+    const double K = statics.operatingPoint->stiffness;
+    SharedProgress shared(progress, (r.hasUp ? f.size() : 0) + (r.hasDown ? f.size() : 0));
+
+    Sweep up, down;
+    if (r.hasUp && r.hasDown && options.parallel) {
+        auto fut = std::async(std::launch::async, [&] { return runSweep(integ, fDown, K, shared); });
+        up = runSweep(integ, f, K, shared);
+        down = fut.get();
+    } else {
+        if (r.hasUp)
+            up = runSweep(integ, f, K, shared);
+        if (r.hasDown)
+            down = runSweep(integ, fDown, K, shared);
+    }
+
+    auto stopped = [](const Sweep& s, Outcome o) { return s.stop == o; };
+    if (stopped(up, Outcome::Cancelled) || stopped(down, Outcome::Cancelled)) {
+        r.status = "cancelled";
+        r.reason = "cancelled";
+    } else if (stopped(up, Outcome::Timeout) || stopped(down, Outcome::Timeout)) {
+        r.status = "timeout";
+        r.reason = "stopped after " + std::to_string(options.maxWallSeconds) + " s";
+    } else if (stopped(up, Outcome::Escaped) || stopped(down, Outcome::Escaped)) {
+        const Sweep& s = stopped(up, Outcome::Escaped) ? up : down;
+        r.status = "escaped";
+        r.reason = integ.bounds().what(s.escapeQ) + " at " + hz(s.stopHz);
+    } else if (stopped(up, Outcome::Failed) || stopped(down, Outcome::Failed)) {
+        const Sweep& s = stopped(up, Outcome::Failed) ? up : down;
+        r.status = "failed";
+        r.reason = "integration failed at " + hz(s.stopHz) + ": " + s.failure;
+    }
+
+    std::vector<Jump> jumps;
+    if (r.status != "cancelled" && r.status != "timeout") {
+        const FrfBranch* upOther = r.hasDown ? &down.branch : nullptr;
+        const FrfBranch* downOther = r.hasUp ? &up.branch : nullptr;
+        std::vector<Jump> ju, jd;
+        if (r.hasUp && r.hasDown && options.parallel) {
+            auto fut = std::async(std::launch::async, [&] { return refineAll(integ, down, downOther); });
+            ju = refineAll(integ, up, upOther);
+            jd = fut.get();
+        } else {
+            ju = refineAll(integ, up, upOther);
+            jd = refineAll(integ, down, downOther);
+        }
+        jumps = ju;
+        jumps.insert(jumps.end(), jd.begin(), jd.end());
+        if (progress.cancelled()) {
+            r.status = "cancelled";
+            r.reason = "cancelled";
+            jumps.clear();
+        }
+    }
+
+    r.up = ascending(std::move(up.branch));
+    r.down = ascending(std::move(down.branch));
+    if (r.status == "cancelled")
+        return r;
+
+    // One jump of each kind: the largest one (by the gap it leaves) if several were found.
+    for (const Jump& j : jumps) {
+        auto& slot = j.down ? r.summary.jumpDownHz : r.summary.jumpUpHz;
+        if (!slot)
+            slot = j.hz;
+    }
+    summarize(r, jumps);
+    std::size_t notConverged = 0;
+    for (const FrfBranch* b : {&r.up, &r.down})
+        notConverged += static_cast<std::size_t>(std::count(b->converged.begin(), b->converged.end(), false));
+    if (notConverged > 0 && r.status == "ok")
+        r.reason = std::to_string(notConverged) + " point(s) did not reach a steady state within " +
+                   std::to_string(options.maxPeriods) + " periods";
     return r;
 }
 

@@ -1,0 +1,274 @@
+// Stepped-sine transmissibility and free response against independent results: the linear
+// closed form, the fold of the single-harmonic balance of a Duffing isolator, the pendulum
+// period and the logarithmic decrement; plus cancellation and escape.
+#include "analysis/Dynamics.hpp"
+
+#include <QtTest>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <thread>
+
+#include <boost/math/special_functions/ellint_1.hpp>
+
+using namespace isolab;
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+
+StaticResult handStatics(const Model& m, double q = 0) {
+    StaticResult s;
+    OperatingPoint op;
+    op.q = q;
+    op.stiffness = m.eval(Group::Total, q).K;
+    op.inertia = m.inertia(q);
+    op.fnHz = op.stiffness > 0 ? std::sqrt(op.stiffness / op.inertia) / (2 * kPi) : 0;
+    s.operatingPoint = op;
+    return s;
+}
+
+double closedForm(double r, double zeta) {
+    const double a = 2 * zeta * r;
+    return std::sqrt((1 + a * a) / ((1 - r * r) * (1 - r * r) + a * a));
+}
+
+// m = 10 kg on k = 4000 N/m, vertical, ζ = 0.1.
+Design linearDesign(double zeta = 0.1) {
+    Design d;
+    d.payload.mass = 10;
+    ElementData s = defaultElement("linear_spring");
+    s.numbers["stiffness"] = 4000;
+    d.original.push_back(s);
+    d.viscousDamping = 2 * zeta * std::sqrt(4000.0 * 10);
+    d.range = {-0.05, 0.05};
+    d.excitation = {0.001, 0.1, 100.0, 40};
+    return d;
+}
+
+// Duffing isolator: m = 1 kg, k1 = (2π)² (fn = 1 Hz), k3 = γ k1, ζ = 0.02, horizontal.
+constexpr double kGamma = 150, kZeta = 0.02, kY = 0.002;
+Design duffingDesign() {
+    Design d;
+    d.payload.mass = 1;
+    d.payload.orientation = Orientation::Horizontal;
+    ElementData p = defaultElement("polynomial");
+    const double k1 = 4 * kPi * kPi;
+    p.numbers = {{"k1", k1}, {"k2", 0}, {"k3", kGamma * k1}, {"k5", 0}};
+    d.original.push_back(p);
+    d.viscousDamping = 2 * kZeta * std::sqrt(k1);
+    d.range = {-0.5, 0.5};
+    d.excitation = {kY, 0.6, 1.8, 60};
+    return d;
+}
+
+// Discriminant of the cubic in u = Z² of the single-harmonic balance
+// u[(1 − Ω² + ¾γu)² + (2ζΩ)²] = Ω⁴Y²; positive ⇔ three real roots (inside the overhang).
+double hbDiscriminant(double W) {
+    const double a = 9.0 / 16 * kGamma * kGamma, b = 1.5 * kGamma * (1 - W * W),
+                 c = (1 - W * W) * (1 - W * W) + 4 * kZeta * kZeta * W * W, d = -W * W * W * W * kY * kY;
+    return 18 * a * b * c * d - 4 * b * b * b * d + b * b * c * c - 4 * a * c * c * c -
+           27 * a * a * d * d;
+}
+
+// Where the upper branch ends: the highest Ω where the discriminant changes sign.
+double hbFoldOmega() {
+    double hi = 0;
+    const int n = 20000;
+    for (int i = n; i > 0; --i) {
+        const double w0 = 0.5 + 2.5 * (i - 1) / n, w1 = 0.5 + 2.5 * i / n;
+        if ((hbDiscriminant(w0) > 0) != (hbDiscriminant(w1) > 0)) {
+            double lo = w0;
+            hi = w1;
+            for (int k = 0; k < 100; ++k) {
+                const double m = 0.5 * (lo + hi);
+                ((hbDiscriminant(m) > 0) == (hbDiscriminant(lo) > 0) ? lo : hi) = m;
+            }
+            return 0.5 * (lo + hi);
+        }
+    }
+    return hi;
+}
+} // namespace
+
+class TestDynamics : public QObject {
+    Q_OBJECT
+private slots:
+    void linearTimeDomainMatchesClosedForm() {
+        const Model m = Model::build(linearDesign());
+        const StaticResult st = handStatics(m);
+        const double fn = st.operatingPoint->fnHz;
+        FrfOptions o;
+        o.method = FrfMethod::Time;
+        for (int i = 0; i <= 30; ++i)
+            o.frequenciesHz.push_back(fn * std::pow(10.0, -1 + 2.0 * i / 30));
+        const FrfResult r = computeFrf(m, st, o);
+        QCOMPARE(QString::fromStdString(r.status), QString("ok"));
+        QVERIFY(r.hasUp && r.hasDown);
+        QCOMPARE(int(r.up.frequencyHz.size()), 31);
+        QCOMPARE(int(r.down.frequencyHz.size()), 31);
+        double worst = 0;
+        for (const FrfBranch* b : {&r.up, &r.down})
+            for (std::size_t i = 0; i < b->frequencyHz.size(); ++i) {
+                const double t = closedForm(b->frequencyHz[i] / fn, 0.1);
+                worst = std::max(worst, std::abs(b->transmissibility[i] - t) / t);
+                QVERIFY(std::abs(b->peakToPeak[i] - t) < 1e-3 * t); // a linear response is a sine
+                QVERIFY(b->converged[i]);
+            }
+        qInfo("worst relative error %.3g", worst);
+        QVERIFY(worst < 1e-4);
+        QVERIFY(!r.summary.jumpUpHz && !r.summary.jumpDownHz);
+        const double zeta = 0.1;
+        const double rp = std::sqrt(std::sqrt(1 + 8 * zeta * zeta) - 1) / (2 * zeta);
+        QVERIFY(r.summary.peakFrequencyHz && r.summary.isolationOnsetHz);
+        QVERIFY(std::abs(*r.summary.peakFrequencyHz / (rp * fn) - 1) < 0.02);
+        QVERIFY(std::abs(*r.summary.isolationOnsetHz / (std::numbers::sqrt2 * fn) - 1) < 0.01);
+    }
+
+    void duffingJumpMatchesHarmonicBalanceFold() {
+        const Model m = Model::build(duffingDesign());
+        const StaticResult st = handStatics(m);
+        FrfOptions o;
+        o.method = FrfMethod::Time;
+        const auto t0 = std::chrono::steady_clock::now();
+        const FrfResult r = timeFrf(m, st, o);
+        const double secs =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        QCOMPARE(QString::fromStdString(r.status), QString("ok"));
+        const double foldHz = hbFoldOmega() * 1.0; // fn = 1 Hz
+        QVERIFY(r.summary.jumpDownHz && r.summary.jumpUpHz);
+        qInfo("HB fold %.6f Hz, jump_down %.6f Hz, jump_up %.6f Hz, peak %.4f at %.4f Hz (%.2f s)",
+              foldHz, *r.summary.jumpDownHz, *r.summary.jumpUpHz, *r.summary.peakTransmissibility,
+              *r.summary.peakFrequencyHz, secs);
+        QVERIFY(std::abs(*r.summary.jumpDownHz / foldHz - 1) < 5e-3);
+        // Hardening: the up sweep rides the resonant branch past the down sweep's jump back.
+        QVERIFY(*r.summary.jumpUpHz < *r.summary.jumpDownHz);
+        // Hysteresis between the two jumps: the up branch is above the down branch there.
+        const double fmid = std::sqrt(*r.summary.jumpUpHz * *r.summary.jumpDownHz);
+        for (std::size_t i = 0; i < r.up.frequencyHz.size(); ++i)
+            if (std::abs(r.up.frequencyHz[i] / fmid - 1) < 0.02)
+                QVERIFY(r.up.transmissibility[i] > 1.5 * r.down.transmissibility[i]);
+    }
+
+    void cancelReturnsQuickly() {
+        const Model m = Model::build(duffingDesign());
+        const StaticResult st = handStatics(m);
+        FrfOptions o;
+        o.method = FrfMethod::Time;
+        o.steadyTol = 1e-12; // effectively never steady: the sweep would run for long
+        o.maxPeriods = 100000;
+        std::atomic<bool> cancel{false};
+        Progress p;
+        p.cancel = &cancel;
+        std::chrono::steady_clock::time_point set;
+        std::thread t([&] {
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+            set = std::chrono::steady_clock::now();
+            cancel = true;
+        });
+        const FrfResult r = timeFrf(m, st, o, p);
+        const auto done = std::chrono::steady_clock::now();
+        t.join();
+        const double ms = std::chrono::duration<double, std::milli>(done - set).count();
+        qInfo("returned %.2f ms after cancel", ms);
+        QCOMPARE(QString::fromStdString(r.status), QString("cancelled"));
+        QVERIFY(ms < 50);
+    }
+
+    void escapeGivesStatusNotNaN() {
+        // Softening well F = k1 z − k3 z³: saddles at ±√(k1/k3) = ±0.05; driven hard near fn.
+        Design d;
+        d.payload.mass = 1;
+        d.payload.orientation = Orientation::Horizontal;
+        ElementData p = defaultElement("polynomial");
+        const double k1 = 4 * kPi * kPi;
+        p.numbers = {{"k1", k1}, {"k2", 0}, {"k3", -k1 / 0.0025}, {"k5", 0}};
+        d.original.push_back(p);
+        d.viscousDamping = 2 * 0.02 * std::sqrt(k1);
+        d.range = {-0.2, 0.2};
+        d.excitation = {0.01, 0.3, 3, 30};
+        const Model m = Model::build(d);
+        StaticResult st = handStatics(m);
+        for (double q : {-0.05, 0.05}) {
+            Equilibrium e;
+            e.q = q;
+            e.stiffness = m.eval(Group::Total, q).K;
+            st.equilibria.push_back(e);
+        }
+        FrfOptions o;
+        o.method = FrfMethod::Time;
+        const FrfResult r = timeFrf(m, st, o);
+        qInfo("%s: %s", r.status.c_str(), r.reason.c_str());
+        QCOMPARE(QString::fromStdString(r.status), QString("escaped"));
+        QVERIFY(r.reason.find("escaped the well at") == 0);
+        for (const FrfBranch* b : {&r.up, &r.down}) {
+            QCOMPARE(b->frequencyHz.size(), b->transmissibility.size());
+            for (double t : b->transmissibility)
+                QVERIFY(std::isfinite(t));
+        }
+    }
+
+    void noOperatingPointIsUnstable() {
+        const Model m = Model::build(linearDesign());
+        StaticResult s;
+        s.operatingPointReason = "no stable equilibrium in range";
+        FrfOptions o;
+        o.method = FrfMethod::Time;
+        const FrfResult r = computeFrf(m, s, o);
+        QCOMPARE(QString::fromStdString(r.status), QString("unstable"));
+        QCOMPARE(QString::fromStdString(r.reason), QString("no stable equilibrium in range"));
+        QCOMPARE(QString::fromStdString(freeResponse(m, s, 0.01).status), QString("unstable"));
+    }
+
+    void harmonicBalanceNotAvailable() {
+        const Model m = Model::build(linearDesign());
+        FrfOptions o;
+        o.method = FrfMethod::HarmonicBalance;
+        QCOMPARE(QString::fromStdString(computeFrf(m, handStatics(m), o).status),
+                 QString("not available"));
+    }
+
+    void pendulumFreePeriod() {
+        // Rotation coordinate: U = m g l (1 − cos θ), A = m l²; undamped.
+        Design d;
+        d.payload.mass = 2;
+        d.payload.coordinate = Coordinate::Rotation;
+        d.payload.orientation = Orientation::Horizontal;
+        d.payload.arm = 0.8;
+        ElementData p = defaultElement("pendulum");
+        p.numbers["length"] = 0.8;
+        d.original.push_back(p);
+        d.range = {-3.0, 3.0};
+        const Model m = Model::build(d);
+        const StaticResult st = handStatics(m);
+        for (double th0 : {0.2, 1.0, 2.5}) {
+            const FreeResponse fr = freeResponse(m, st, th0, 0, 2000);
+            QCOMPARE(QString::fromStdString(fr.status), QString("ok"));
+            QVERIFY(fr.periodS);
+            const double T = 4 * std::sqrt(0.8 / 9.81) * boost::math::ellint_1(std::sin(th0 / 2));
+            qInfo("theta0 %.2f: period %.9f, closed form %.9f", th0, *fr.periodS, T);
+            QVERIFY(std::abs(*fr.periodS / T - 1) < 1e-4);
+            QCOMPARE(int(fr.t.size()), 2000);
+            QVERIFY(std::abs(fr.q.front() - th0) < 1e-12);
+        }
+    }
+
+    void linearLogDecrement() {
+        for (double zeta : {0.02, 0.1}) {
+            const Model m = Model::build(linearDesign(zeta));
+            const StaticResult st = handStatics(m);
+            const FreeResponse fr = freeResponse(m, st, 0.01);
+            QVERIFY(fr.logDecrement && fr.periodS);
+            const double expect = 2 * kPi * zeta / std::sqrt(1 - zeta * zeta);
+            const double Td = 1 / (st.operatingPoint->fnHz * std::sqrt(1 - zeta * zeta));
+            qInfo("zeta %.2f: delta %.8f expected %.8f; period %.8f expected %.8f", zeta,
+                  *fr.logDecrement, expect, *fr.periodS, Td);
+            QVERIFY(std::abs(*fr.logDecrement / expect - 1) < 1e-4);
+            QVERIFY(std::abs(*fr.periodS / Td - 1) < 1e-4);
+        }
+    }
+};
+
+QTEST_APPLESS_MAIN(TestDynamics)
+#include "test_dynamics.moc"
