@@ -313,6 +313,8 @@ StaticResult analyzeStatics(const Model& model) {
     const bool leftLimits = uLeft < uRight;
     w.barrierQ = leftLimits ? leftQ : rightQ;
     w.barrierIsRangeEnd = leftLimits ? leftEnd : rightEnd;
+    w.leftQ = leftQ;
+    w.rightQ = rightQ;
     w.depthJ = std::max(0.0, std::min(uLeft, uRight) - uOp);
     if (!leftLimits || op->q >= hi) {
         w.escapeAmplitude = rightQ - op->q;

@@ -48,6 +48,9 @@ struct Well {
     double escapeAmplitude = 0; ///< largest amplitude (upper turning point − q_op) that stays in
     double barrierQ = 0;        ///< where the barrier is (saddle or range end)
     bool barrierIsRangeEnd = false;
+    /// The well's extent: the nearest local maximum of U on each side of the operating point,
+    /// or the range end (U is monotone between them and the operating point).
+    double leftQ = 0, rightQ = 0;
 };
 
 struct QzsBand {
