@@ -4,6 +4,12 @@
 // frequency ended in, until the fundamental of the absolute displacement stops changing. Every
 // frequency starts at t = 0, where y = 0: the switch happens at a whole period, so the forcing
 // is continuous in value and only its frequency changes.
+//
+// The state carried from one frequency to the next is the payload's *absolute* position and
+// velocity (x, x'), as on a shaker that changes frequency at a zero crossing: the base velocity
+// Yω jumps, the payload's does not. Carrying the relative velocity instead would start every
+// high-frequency point with a free oscillation of about (Δω/ωn)·Y, many times the isolated
+// response, and the light damping then takes hundreds of periods to remove it.
 #include "analysis/Dynamics.hpp"
 #include "analysis/DynamicsInternal.hpp"
 
@@ -24,7 +30,7 @@ namespace isolab {
 namespace {
 
 namespace odeint = boost::numeric::odeint;
-using State = std::array<double, 2>; // z, z'
+using State = std::array<double, 2>; // z, z' inside an integration; x, x' when carried
 using Clock = std::chrono::steady_clock;
 
 constexpr int kSamplesPerPeriod = 64; // trapezoid rule on a periodic signal: spectral accuracy
@@ -40,6 +46,8 @@ struct PointResult {
     double peakToPeak = 0;
     double escapeQ = 0;
     std::string failure;
+    int periods = 0;
+    long steps = 0;
 };
 
 /// A z'' + c z' + F(q_op + z) − F(q_op) = A Y ω² sin ωt.
@@ -95,14 +103,17 @@ public:
         State s{Z.imag(), w * Z.real()};
         if (!m_bounds.inside(m_qOp + s[0]))
             s = {0.0, 0.0};
+        s[1] += m_Y * w; // absolute velocity: x' = z' + y'(0)
         return s;
     }
 
-    /// Integrates at frequency f from `s` (at t = 0) until the fundamental is steady; on return
-    /// `s` holds the state at the end of the last whole period.
-    PointResult solve(double f, State& s) const {
+    /// Integrates at frequency f from the absolute state `s` = (x, x') at t = 0 until the
+    /// fundamental is steady; on return `s` holds the absolute state at the end of the last
+    /// whole period.
+    PointResult solve(double f, State& carried) const {
         PointResult r;
         const double w = 2 * std::numbers::pi * f;
+        State s{carried[0], carried[1] - m_Y * w}; // relative: z' = x' − Yω cos 0
         const double P = 1.0 / f;
         const Forced sys{m_model, &m_bounds, m_qOp, m_fOp, m_A, m_c, m_Y, w};
         auto stepper = odeint::make_dense_output(m_options.odeAbsTol * m_Y, m_options.odeRelTol,
@@ -142,8 +153,8 @@ public:
                         }
                     }
                     stepper.calc_state(tj, tmp);
-                    if (j == kSamplesPerPeriod)
-                        s = tmp; // state at the period's end: where the next period (or f) starts
+                    if (j == kSamplesPerPeriod) // the period's end: where the next f starts
+                        carried = {tmp[0], tmp[1] + m_Y * w};
                     else
                         x[static_cast<std::size_t>(j)] =
                             tmp[0] + m_Y * m_sin[static_cast<std::size_t>(j)];
@@ -169,6 +180,8 @@ public:
                 else
                     calm = 0;
                 prevAmp = amp;
+                r.periods = k + 1;
+                r.steps = steps;
                 if (k + 1 >= kMinPeriods && calm >= kCalmPeriodsNeeded) {
                     r.outcome = Outcome::Converged;
                     return r;
