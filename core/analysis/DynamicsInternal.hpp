@@ -47,6 +47,18 @@ inline WellBounds wellBounds(const Model& model, const StaticResult& statics) {
             b.hiIsSaddle = true;
         }
     }
+    // The well's extent (nearest maxima of U): a hand-made StaticResult may leave it at 0.
+    if (statics.well && statics.well->leftQ < qOp && statics.well->rightQ > qOp) {
+        const double rangeLo = model.design().range[0], rangeHi = model.design().range[1];
+        if (statics.well->leftQ > b.lo) {
+            b.lo = statics.well->leftQ;
+            b.loIsSaddle = statics.well->leftQ > rangeLo;
+        }
+        if (statics.well->rightQ < b.hi) {
+            b.hi = statics.well->rightQ;
+            b.hiIsSaddle = statics.well->rightQ < rangeHi;
+        }
+    }
     if (statics.well && !statics.well->barrierIsRangeEnd) {
         const double s = statics.well->barrierQ;
         if (s < qOp && s > b.lo) {

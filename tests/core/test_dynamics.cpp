@@ -2,6 +2,7 @@
 // closed form, the fold of the single-harmonic balance of a Duffing isolator, the pendulum
 // period and the logarithmic decrement; plus cancellation and escape.
 #include "analysis/Dynamics.hpp"
+#include "analysis/Period.hpp"
 
 #include <QtTest>
 
@@ -251,6 +252,28 @@ private slots:
             QVERIFY(std::abs(*fr.periodS / T - 1) < 1e-4);
             QCOMPARE(int(fr.t.size()), 2000);
             QVERIFY(std::abs(fr.q.front() - th0) < 1e-12);
+        }
+    }
+
+    void nonlinearInertiaPeriodMatchesPeriodIntegral() {
+        // Translation pendulum: A(q) = m l²/(l² − q²) and U = m g (l − √(l² − q²)): the ½A'q'²
+        // term matters. Compared with the period integral of Period.hpp at the same amplitude.
+        Design d;
+        d.payload.mass = 3;
+        d.payload.orientation = Orientation::Horizontal;
+        ElementData p = defaultElement("pendulum");
+        p.numbers["length"] = 1.0;
+        d.original.push_back(p);
+        d.range = {-0.95, 0.95};
+        const Model m = Model::build(d);
+        const StaticResult st = handStatics(m);
+        for (double a : {0.1, 0.6, 0.9}) {
+            const FreeResponse fr = freeResponse(m, st, a);
+            QCOMPARE(QString::fromStdString(fr.status), QString("ok"));
+            QVERIFY(fr.periodS);
+            const double T = periodAtAmplitude(m, 0.0, a);
+            qInfo("amplitude %.2f: period %.9f, period integral %.9f", a, *fr.periodS, T);
+            QVERIFY(std::abs(*fr.periodS / T - 1) < 1e-4);
         }
     }
 
