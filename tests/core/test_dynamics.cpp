@@ -199,6 +199,9 @@ private slots:
         }
         FrfOptions o;
         o.method = FrfMethod::Time;
+        // Also through the real static analysis: its well bounds must give the same verdict.
+        const FrfResult viaStatics = timeFrf(m, analyzeStatics(m), o);
+        QCOMPARE(QString::fromStdString(viaStatics.status), QString("escaped"));
         const FrfResult r = timeFrf(m, st, o);
         qInfo("%s: %s", r.status.c_str(), r.reason.c_str());
         QCOMPARE(QString::fromStdString(r.status), QString("escaped"));
