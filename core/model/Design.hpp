@@ -37,6 +37,8 @@ struct ElementData {
     std::map<std::string, double> constants;     ///< `expression`: named constants
     std::vector<std::array<double, 2>> points;   ///< `force_table`: [q, F] pairs
     std::string pointsFile;                      ///< `force_table`: CSV path as written in the file
+    /// Keys the program does not know, kept for a round trip: key -> raw JSON text.
+    std::map<std::string, std::string> extra;
 
     double number(const std::string& key, double fallback = 0.0) const {
         auto it = numbers.find(key);
@@ -77,6 +79,9 @@ struct Design {
     double operatingPoint = 0.0;
     std::array<double, 2> range{-0.05, 0.05};
     Excitation excitation;
+    /// Keys the program does not know, kept for a round trip: JSON path relative to the top
+    /// level (e.g. "color", "payload.color") -> raw JSON text.
+    std::map<std::string, std::string> extra;
 
     bool operator==(const Design&) const = default;
 };
