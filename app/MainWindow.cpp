@@ -1,32 +1,378 @@
 #include "MainWindow.h"
 
+#include "AnalysisRunner.h"
+#include "Autosave.h"
+#include "CurveViews.h"
+#include "Handles.h"
+#include "PotentialEditor.h"
+#include "Project.h"
+#include "ProjectFile.h"
+#include "ResultsPanel.h"
+#include "docks/DesignTreeDock.h"
+#include "docks/ParameterDock.h"
+
 #include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
+#include <QSettings>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QUndoStack>
 
 namespace isolab {
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
-    setWindowTitle(tr("Isolab"));
-    setCentralWidget(new QLabel(tr("Isolab"), this));
-    buildMenus();
+namespace {
+constexpr int kMaxRecent = 8;
+const char* kFileFilter = QT_TRANSLATE_NOOP("MainWindow", "Isolab projects (*.isolab);;All files (*)");
+} // namespace
+
+MainWindow::MainWindow(QWidget* parent, bool askRecovery) : QMainWindow(parent) {
+    setObjectName("MainWindow");
+    m_project = new Project(this);
+    m_runner = new AnalysisRunner(m_project, this);
+    m_autosave = new Autosave(m_project, this);
+
+    m_editor = new PotentialEditor(this);
+    setCentralWidget(m_editor);
+    buildDocks();
+    buildActions();
+    setAcceptDrops(true);
+
+    connect(m_runner, &AnalysisRunner::cheapReady, this, &MainWindow::onCheapResults);
+    connect(m_project, &Project::fileStateChanged, this, &MainWindow::updateTitle);
+    connect(m_editor, &PotentialEditor::previewRequested, m_project,
+            [this](const QList<ParamChange>& c) { m_project->preview(c); });
+    connect(m_editor, &PotentialEditor::commitRequested, this, [this](const QList<ParamChange>& c) {
+        QString error;
+        if (!m_project->commitPreview(c, &error)) {
+            m_project->cancelPreview();
+            statusBar()->showMessage(tr("Refused: %1").arg(error), 8000);
+        }
+    });
+    connect(m_editor, &PotentialEditor::dragCancelled, m_project, &Project::cancelPreview);
+
     resize(1400, 900);
+    QSettings s;
+    restoreGeometry(s.value("window/geometry").toByteArray());
+    restoreState(s.value("window/state").toByteArray());
+    rebuildRecentMenu();
+    updateTitle();
+    if (askRecovery)
+        offerRecovery();
 }
 
-void MainWindow::buildMenus() {
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildDocks() {
+    m_tree = new DesignTreeDock(m_project, this);
+    addDockWidget(Qt::LeftDockWidgetArea, m_tree);
+    m_params = new ParameterDock(m_project, this);
+    addDockWidget(Qt::LeftDockWidgetArea, m_params);
+    connect(m_tree, &DesignTreeDock::selectionChanged, m_params, &ParameterDock::setSelection);
+
+    auto* resultsDock = new QDockWidget(tr("Results"), this);
+    resultsDock->setObjectName("ResultsDock");
+    m_results = new ResultsPanel(resultsDock);
+    resultsDock->setWidget(m_results);
+    addDockWidget(Qt::RightDockWidgetArea, resultsDock);
+
+    auto* forceDock = new QDockWidget(tr("Force && stiffness"), this);
+    forceDock->setObjectName("ForceStiffnessDock");
+    m_forceView = new ForceStiffnessView(forceDock);
+    forceDock->setWidget(m_forceView);
+    addDockWidget(Qt::RightDockWidgetArea, forceDock);
+
+    auto* fnDock = new QDockWidget(tr("fn vs amplitude"), this);
+    fnDock->setObjectName("FnAmplitudeDock");
+    m_fnView = new FnAmplitudeView(fnDock);
+    fnDock->setWidget(m_fnView);
+    addDockWidget(Qt::RightDockWidgetArea, fnDock);
+    resizeDocks({m_tree, m_params}, {260, 520}, Qt::Vertical);
+    resizeDocks({m_tree, resultsDock}, {330, 360}, Qt::Horizontal);
+}
+
+void MainWindow::buildActions() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
-    QAction* quit = file->addAction(tr("&Quit"), qApp, &QApplication::closeAllWindows);
+    QMenu* newMenu = file->addMenu(tr("&New"));
+    QAction* newEmptyAct = newMenu->addAction(tr("&Empty design"), this, &MainWindow::newEmpty);
+    newEmptyAct->setShortcut(QKeySequence::New);
+    newMenu->addSeparator();
+    QMenu* examples = file->addMenu(tr("Open &Example"));
+    for (const QString& name : ProjectFile::exampleNames()) {
+        const QString title = ProjectFile::exampleTitle(name);
+        auto open = [this, name] {
+            if (maybeSave())
+                openFile(QStringLiteral("example:") + name);
+        };
+        examples->addAction(QStringLiteral("%1 — %2").arg(name, title), this, open);
+        newMenu->addAction(tr("From %1").arg(name), this, open);
+    }
+    file->addAction(tr("&Open…"), this, &MainWindow::open)->setShortcut(QKeySequence::Open);
+    m_recentMenu = file->addMenu(tr("Open &Recent"));
+    file->addSeparator();
+    file->addAction(tr("&Save"), this, &MainWindow::save)->setShortcut(QKeySequence::Save);
+    file->addAction(tr("Save &As…"), this, &MainWindow::saveAs)->setShortcut(QKeySequence::SaveAs);
+    file->addAction(tr("Re&vert"), this, &MainWindow::revert);
+    file->addSeparator();
+    QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
-    menuBar()->addMenu(tr("&Edit"));
-    menuBar()->addMenu(tr("&View"));
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = m_project->undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = m_project->undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
+
+    m_viewMenu = menuBar()->addMenu(tr("&View"));
+    m_viewMenu->addAction(tr("&Fit potential plot"), m_editor, &PotentialEditor::fitView)
+        ->setShortcut(Qt::Key_F);
+    m_viewMenu->addSeparator();
+    for (QDockWidget* d : findChildren<QDockWidget*>())
+        m_viewMenu->addAction(d->toggleViewAction());
+
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About Isolab"), this, [this] {
-        QMessageBox::about(this, tr("About Isolab"),
-                           tr("<b>Isolab %1</b><p>Design workbench for passive vibration isolators "
-                              "with a very low natural frequency, by the potential method.</p>")
-                               .arg(QStringLiteral(ISOLAB_VERSION)));
+        QMessageBox::about(
+            this, tr("About Isolab"),
+            tr("<b>Isolab %1</b><p>Design workbench for passive vibration isolators with a very "
+               "low natural frequency, by the potential method: add an unstable system to the "
+               "original one until the total potential is nearly flat but still convex.</p>"
+               "<p>Drag the square handles on the added system's curve; Shift for fine steps, "
+               "Esc cancels a drag.</p>")
+                .arg(QStringLiteral(ISOLAB_VERSION)));
     });
+
+    QToolBar* tb = addToolBar(tr("Main"));
+    tb->setObjectName("MainToolBar");
+    tb->addAction(tr("Open"), this, &MainWindow::open);
+    tb->addAction(tr("Save"), this, &MainWindow::save);
+    tb->addSeparator();
+    tb->addAction(undo);
+    tb->addAction(redo);
+    tb->addSeparator();
+    tb->addAction(tr("Fit"), m_editor, &PotentialEditor::fitView);
+
+    m_statusFn = new QLabel(this);
+    statusBar()->addPermanentWidget(m_statusFn);
+}
+
+void MainWindow::onCheapResults(const std::shared_ptr<const CheapResults>& r) {
+    const Design& d = m_project->design();
+    const Coordinate c = d.payload.coordinate;
+    ResultsSummary s;
+    s.coordinate = c;
+    s.excitationAmplitude = d.excitation.amplitude;
+    if (!r->model) {
+        s.error = r->error;
+        m_editor->setMessage(r->error);
+        m_forceView->clear();
+        m_fnView->clear();
+        m_results->setSummary(s);
+        m_statusFn->setText(tr("invalid design"));
+        return;
+    }
+    m_editor->setData(r->curves, r->statics, c);
+    if (!m_editor->isDragging())
+        m_editor->setHandles(handlesFor(m_project->committedDesign()));
+    m_forceView->setData(r->curves, c);
+    std::optional<double> lin;
+    if (r->statics.operatingPoint)
+        lin = r->statics.operatingPoint->fnHz;
+    m_fnView->setData(r->fnVsAmplitude, lin, c);
+    s.statics = r->statics;
+    s.originalAlone = r->originalAlone;
+    s.originalAloneReason = r->originalAloneReason;
+    s.fnAtExcitationHz = r->fnAtExcitationHz;
+    m_results->setSummary(s);
+    m_statusFn->setText(lin ? tr("fn = %1 Hz  ·  %2").arg(*lin, 0, 'g', 4).arg(toString(r->statics.stability))
+                            : tr("no stable operating point"));
+}
+
+void MainWindow::updateTitle() {
+    setWindowTitle(QStringLiteral("%1[*] — Isolab").arg(m_project->displayName()));
+    setWindowModified(m_project->isDirty());
+}
+
+bool MainWindow::openFile(const QString& pathOrExample, bool quiet) {
+    try {
+        m_project->open(pathOrExample);
+    } catch (const std::exception& e) {
+        if (!quiet)
+            QMessageBox::critical(this, tr("Cannot open"), QString::fromUtf8(e.what()));
+        return false;
+    }
+    if (!pathOrExample.startsWith(QStringLiteral("example:")))
+        addRecent(QFileInfo(pathOrExample).absoluteFilePath());
+    if (!m_project->loadWarnings().isEmpty())
+        statusBar()->showMessage(m_project->loadWarnings().join(QStringLiteral("; ")), 10000);
+    m_tree->select({DesignSelection::Element, true, 0});
+    return true;
+}
+
+bool MainWindow::saveTo(const QString& path, bool quiet) {
+    try {
+        m_project->save(path);
+    } catch (const std::exception& e) {
+        if (!quiet)
+            QMessageBox::critical(this, tr("Cannot save"),
+                                  tr("%1\n\nThe design is still open and unsaved.")
+                                      .arg(QString::fromUtf8(e.what())));
+        return false;
+    }
+    addRecent(m_project->filePath());
+    statusBar()->showMessage(tr("Saved %1").arg(m_project->filePath()), 4000);
+    return true;
+}
+
+bool MainWindow::save() {
+    if (m_project->isUntitled())
+        return saveAs();
+    return saveTo(m_project->filePath());
+}
+
+bool MainWindow::saveAs() {
+    QString suggestion = m_project->isUntitled() ? m_project->displayName() : m_project->filePath();
+    QString path = QFileDialog::getSaveFileName(this, tr("Save design"), suggestion, tr(kFileFilter));
+    if (path.isEmpty())
+        return false;
+    if (!path.endsWith(QStringLiteral(".isolab")))
+        path += QStringLiteral(".isolab");
+    return saveTo(path);
+}
+
+void MainWindow::open() {
+    if (!maybeSave())
+        return;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open design"), QString(), tr(kFileFilter));
+    if (!path.isEmpty())
+        openFile(path);
+}
+
+void MainWindow::revert() {
+    if (m_project->isUntitled() || !m_project->isDirty())
+        return;
+    if (QMessageBox::question(this, tr("Revert"), tr("Discard all changes since the last save?")) ==
+        QMessageBox::Yes)
+        openFile(m_project->filePath());
+}
+
+void MainWindow::newEmpty() {
+    if (!maybeSave())
+        return;
+    Design d;
+    d.title = tr("New design").toStdString();
+    d.payload.mass = 50;
+    ElementData spring = defaultElement("linear_spring");
+    spring.numbers["stiffness"] = 5000;
+    d.original.push_back(spring);
+    d.range = {-0.05, 0.05};
+    m_project->reset(d);
+}
+
+bool MainWindow::maybeSave() {
+    if (!m_project->isDirty())
+        return true;
+    const auto answer = QMessageBox::warning(
+        this, tr("Unsaved changes"),
+        tr("%1 has unsaved changes. Save them?").arg(m_project->displayName()),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Cancel)
+        return false;
+    if (answer == QMessageBox::Save)
+        return save();
+    return true;
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+    if (!maybeSave()) {
+        e->ignore();
+        return;
+    }
+    QSettings s;
+    s.setValue("window/geometry", saveGeometry());
+    s.setValue("window/state", saveState());
+    m_autosave->discard();
+    e->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
+    for (const QUrl& u : e->mimeData()->urls())
+        if (u.isLocalFile() && u.toLocalFile().endsWith(QStringLiteral(".isolab"))) {
+            e->acceptProposedAction();
+            return;
+        }
+}
+
+void MainWindow::dropEvent(QDropEvent* e) {
+    for (const QUrl& u : e->mimeData()->urls())
+        if (u.isLocalFile() && u.toLocalFile().endsWith(QStringLiteral(".isolab"))) {
+            if (maybeSave())
+                openFile(u.toLocalFile());
+            return;
+        }
+}
+
+void MainWindow::addRecent(const QString& path) {
+    QSettings s;
+    QStringList list = s.value("recentFiles").toStringList();
+    list.removeAll(path);
+    list.prepend(path);
+    while (list.size() > kMaxRecent)
+        list.removeLast();
+    s.setValue("recentFiles", list);
+    rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+    m_recentMenu->clear();
+    const QStringList list = QSettings().value("recentFiles").toStringList();
+    for (const QString& p : list)
+        m_recentMenu->addAction(QFileInfo(p).fileName(), this, [this, p] {
+            if (maybeSave())
+                openFile(p);
+        })->setToolTip(p);
+    m_recentMenu->setEnabled(!list.isEmpty());
+}
+
+bool MainWindow::offerRecovery(bool autoAccept) {
+    const QStringList files = Autosave::recoverable();
+    if (files.isEmpty())
+        return false;
+    const QString file = files.front();
+    bool accept = autoAccept;
+    if (!autoAccept)
+        accept = QMessageBox::question(this, tr("Recover design"),
+                                       tr("Isolab was not closed properly. An autosaved design "
+                                          "from %1 exists. Recover it?")
+                                           .arg(QFileInfo(file).lastModified().toString()),
+                                       QMessageBox::Yes | QMessageBox::No) == QMessageBox::Yes;
+    bool restored = false;
+    if (accept) {
+        try {
+            const ProjectDocument doc = ProjectFile::read(file);
+            QFile origin(file + QStringLiteral(".origin"));
+            QString originalPath;
+            if (origin.open(QIODevice::ReadOnly))
+                originalPath = QString::fromUtf8(origin.readAll());
+            m_project->reset(doc.design, originalPath, doc.view);
+            // Recovered work is unsaved work: mark it dirty so it is not lost again.
+            m_project->editDesign(doc.design, tr("Recovered design"));
+            restored = true;
+        } catch (const std::exception& e) {
+            QMessageBox::warning(this, tr("Recovery failed"), QString::fromUtf8(e.what()));
+        }
+    }
+    for (const QString& f : files)
+        Autosave::removeRecovered(f);
+    return restored;
 }
 
 } // namespace isolab

@@ -1,16 +1,24 @@
 // Isolab: the GUI with no sub-command, the headless command line with one.
 #include "MainWindow.h"
+#include "Project.h"
+#include "ProjectFile.h"
 #include "cli/Cli.h"
 
 #include <QApplication>
 #include <QCoreApplication>
+#include <QDir>
+#include <QMessageBox>
+#include <QTimer>
 
-#include <cstdio>
+namespace isolab {
+void initResources();
+}
 
 int main(int argc, char** argv) {
     QStringList args;
     for (int i = 0; i < argc; ++i)
         args << QString::fromLocal8Bit(argv[i]);
+    isolab::initResources();
     if (isolab::cli::isHeadless(args)) {
         // Headless: no QApplication, so no display or platform plugin is needed.
         QCoreApplication app(argc, argv);
@@ -19,11 +27,45 @@ int main(int argc, char** argv) {
         isolab::cli::Io io{out, err};
         return isolab::cli::run(args, io);
     }
+
+    // GUI: isolab [FILE] or isolab --screenshot OUT.png [FILE]
+    QString screenshot, file;
+    for (int i = 1; i < args.size(); ++i) {
+        if (args[i] == QLatin1String("--screenshot") && i + 1 < args.size())
+            screenshot = args[++i];
+        else if (!args[i].startsWith(QLatin1String("--")))
+            file = args[i];
+    }
     QApplication app(argc, argv);
     QApplication::setApplicationName("Isolab");
     QApplication::setOrganizationName("Isolab");
     QApplication::setApplicationVersion(ISOLAB_VERSION);
-    isolab::MainWindow w;
+    QGuiApplication::setDesktopFileName(QStringLiteral("isolab"));
+    QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/isolab.svg")));
+
+    isolab::MainWindow w(nullptr, screenshot.isEmpty() && file.isEmpty());
+    const bool recovered = w.project()->isDirty();
+    if (!recovered) {
+        const QString target =
+            file.isEmpty() ? QStringLiteral("example:") + isolab::ProjectFile::defaultExample() : file;
+        if (!w.openFile(target, !screenshot.isEmpty()) && !screenshot.isEmpty()) {
+            QTextStream(stderr) << "isolab: cannot open " << target << "\n";
+            return 2;
+        }
+    }
+    if (!screenshot.isEmpty()) {
+        w.resize(1400, 900);
+        w.show();
+        // Let layouts settle and the analyses finish, then grab the window.
+        QTimer::singleShot(400, &w, [&] {
+            QApplication::processEvents();
+            const bool ok = w.grab().save(screenshot);
+            QTextStream(ok ? stdout : stderr)
+                << (ok ? "wrote " : "isolab: cannot write ") << screenshot << "\n";
+            QApplication::exit(ok ? 0 : 2);
+        });
+        return app.exec();
+    }
     w.show();
     return app.exec();
 }

@@ -1,0 +1,55 @@
+#pragma once
+// The design tree: payload, damping, the original and the added system with their elements.
+// Add (from the catalogue palette), remove, duplicate, reorder, rename, enable/disable.
+#include <QDockWidget>
+
+class QTreeWidget;
+class QTreeWidgetItem;
+class QToolBar;
+class QMenu;
+
+namespace isolab {
+
+class Project;
+
+/// What is selected in the tree.
+struct DesignSelection {
+    enum Kind { None, Design, Payload, Element } kind = None;
+    bool added = false; ///< for Element: in the added system
+    int index = -1;     ///< for Element
+    bool operator==(const DesignSelection&) const = default;
+};
+
+class DesignTreeDock : public QDockWidget {
+    Q_OBJECT
+public:
+    explicit DesignTreeDock(Project* project, QWidget* parent = nullptr);
+    DesignSelection selection() const { return m_selection; }
+    void select(const DesignSelection& s);
+    QTreeWidget* tree() const { return m_tree; }
+
+    // The edits, also used by the toolbar and tests.
+    void addElement(bool added, const QString& type);
+    void removeSelected();
+    void duplicateSelected();
+    void moveSelected(int delta);
+    void setSelectedEnabled(bool enabled);
+    void renameSelected(const QString& name);
+
+signals:
+    void selectionChanged(const isolab::DesignSelection& s);
+
+private:
+    void rebuild();
+    void onItemChanged(QTreeWidgetItem* item, int column);
+    void showContextMenu(const QPoint& pos);
+    QMenu* paletteMenu(bool added, QWidget* parent);
+
+    Project* m_project;
+    QTreeWidget* m_tree;
+    QToolBar* m_toolbar;
+    DesignSelection m_selection;
+    bool m_rebuilding = false;
+};
+
+} // namespace isolab

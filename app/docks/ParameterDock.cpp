@@ -1,0 +1,456 @@
+#include "docks/ParameterDock.h"
+
+#include "Project.h"
+#include "model/Catalogue.hpp"
+#include "model/Model.hpp"
+#include "model/ParamPath.hpp"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QScrollArea>
+#include <QSlider>
+#include <QVBoxLayout>
+
+#include <cmath>
+#include <limits>
+
+namespace isolab {
+namespace {
+constexpr int kSliderSteps = 1000;
+
+units::DisplayUnit hz() { return {QStringLiteral("Hz"), 1.0}; }
+
+QString coordinateName(Coordinate c) {
+    return c == Coordinate::Rotation ? QStringLiteral("rotation") : QStringLiteral("translation");
+}
+QString orientationName(Orientation o) {
+    return o == Orientation::Horizontal ? QStringLiteral("horizontal") : QStringLiteral("vertical");
+}
+} // namespace
+
+ParameterDock::ParameterDock(Project* project, QWidget* parent)
+    : QDockWidget(tr("Parameters"), parent), m_project(project) {
+    setObjectName("ParameterDock");
+    auto* outer = new QWidget(this);
+    auto* lay = new QVBoxLayout(outer);
+    lay->setContentsMargins(4, 4, 4, 4);
+    m_title = new QLabel(outer);
+    QFont f = m_title->font();
+    f.setBold(true);
+    m_title->setFont(f);
+    m_title->setWordWrap(true);
+    lay->addWidget(m_title);
+    m_error = new QLabel(outer);
+    m_error->setWordWrap(true);
+    m_error->setStyleSheet(QStringLiteral("color:#cc0000;"));
+    m_error->setVisible(false);
+    m_scroll = new QScrollArea(outer);
+    m_scroll->setWidgetResizable(true);
+    m_scroll->setFrameShape(QFrame::NoFrame);
+    lay->addWidget(m_scroll, 1);
+    lay->addWidget(m_error);
+    setWidget(outer);
+    connect(project, &Project::designChanged, this, [this] {
+        // Values change far more often than structure: keep the widgets (and the focus) and
+        // only rebuild when what the panel shows has a different shape.
+        if (m_project->isPreviewing() || structureKey() == m_structureKey)
+            refreshValues();
+        else
+            rebuild();
+    });
+    rebuild();
+}
+
+void ParameterDock::setSelection(const DesignSelection& s) {
+    m_selection = s;
+    m_error->setVisible(false);
+    rebuild();
+}
+
+QString ParameterDock::errorText() const { return m_error->isVisible() ? m_error->text() : QString(); }
+
+void ParameterDock::showError(const QString& message) {
+    m_error->setText(message);
+    m_error->setVisible(!message.isEmpty());
+}
+
+double ParameterDock::sliderToValue(const Row& r, int pos) const {
+    const double t = (pos - kSliderSteps / 2) / double(kSliderSteps / 2); // −1 … 1
+    if (r.log)
+        return r.sliderBase * std::pow(10.0, t);
+    if (r.sliderBase == 0.0)
+        return t;
+    return r.sliderBase * (1.0 + t);
+}
+
+int ParameterDock::valueToSlider(const Row& r, double v) const {
+    double t = 0;
+    if (r.log && r.sliderBase > 0 && v > 0)
+        t = std::log10(v / r.sliderBase);
+    else if (!r.log)
+        t = r.sliderBase == 0.0 ? v : v / r.sliderBase - 1.0;
+    return static_cast<int>(std::lround((std::clamp(t, -1.0, 1.0) + 1.0) * kSliderSteps / 2));
+}
+
+void ParameterDock::commit(const QString& path, double si) {
+    QString error;
+    if (!m_project->setParameter(path, si, &error)) {
+        showError(tr("Refused: %1").arg(error));
+        refreshValues();
+    } else {
+        showError({});
+    }
+}
+
+bool ParameterDock::enter(const QString& path, double displayValue) {
+    auto it = m_rows.find(path);
+    if (it == m_rows.end())
+        return false;
+    it->spin->setValue(displayValue);
+    commit(path, displayValue / it->unit.factor);
+    return errorText().isEmpty();
+}
+
+void ParameterDock::addNumber(const QString& path, const QString& label,
+                              const units::DisplayUnit& unit, bool log, bool positive,
+                              const QString& tooltip, bool balanceAllowed, bool integer) {
+    Row r;
+    r.unit = unit;
+    r.log = log;
+    auto* w = new QWidget(m_body);
+    auto* h = new QHBoxLayout(w);
+    h->setContentsMargins(0, 0, 0, 0);
+    r.spin = new QDoubleSpinBox(w);
+    r.spin->setDecimals(integer ? 0 : 6);
+    r.spin->setRange(positive ? 0.0 : -1e15, 1e15);
+    r.spin->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
+    r.spin->setKeyboardTracking(false);
+    r.spin->setSuffix(unit.symbol.isEmpty() ? QString() : QStringLiteral(" ") + unit.symbol);
+    r.spin->setToolTip(tooltip);
+    r.spin->setMinimumWidth(120);
+    h->addWidget(r.spin, 2);
+    r.slider = new QSlider(Qt::Horizontal, w);
+    r.slider->setRange(0, kSliderSteps);
+    r.slider->setToolTip(log ? tr("Drag: ×0.1 … ×10 (logarithmic)") : tr("Drag: 0 … ×2"));
+    h->addWidget(r.slider, 1);
+    if (balanceAllowed) {
+        r.balance = new QCheckBox(tr("balance"), w);
+        r.balance->setToolTip(tr("Solve this parameter so the operating point is an equilibrium"));
+        h->addWidget(r.balance);
+    }
+    auto* l = new QLabel(label + ":", m_body);
+    l->setToolTip(tooltip);
+    m_form->addRow(l, w);
+    m_rows.insert(path, r);
+
+    connect(r.spin, &QDoubleSpinBox::editingFinished, this, [this, path] {
+        const Row& row = m_rows[path];
+        if (row.balance && row.balance->isChecked())
+            return;
+        const double si = row.spin->value() / row.unit.factor;
+        double current = std::numeric_limits<double>::quiet_NaN();
+        try {
+            current = getParameter(m_project->committedDesign(), path.toStdString());
+        } catch (const DesignError&) {
+        }
+        if (std::isfinite(current) &&
+            std::abs(si - current) <= 1e-12 * std::max(std::abs(current), 1e-300))
+            return;
+        commit(path, si);
+    });
+    connect(r.slider, &QSlider::sliderPressed, this, [this, path] {
+        Row& row = m_rows[path];
+        row.sliderBase = row.spin->value() / row.unit.factor;
+        if (row.log && !(row.sliderBase > 0))
+            row.sliderBase = 1.0;
+    });
+    connect(r.slider, &QSlider::sliderMoved, this, [this, path](int pos) {
+        const Row& row = m_rows[path];
+        m_project->preview({{path, sliderToValue(row, pos)}});
+    });
+    connect(r.slider, &QSlider::sliderReleased, this, [this, path] {
+        const Row& row = m_rows[path];
+        const double v = sliderToValue(row, row.slider->value());
+        QString error;
+        if (!m_project->commitPreview({{path, v}}, &error))
+            showError(tr("Refused: %1").arg(error));
+        else
+            showError({});
+    });
+    if (r.balance)
+        connect(r.balance, &QCheckBox::toggled, this, [this, path](bool on) {
+            QString error;
+            if (!m_project->setBalanced(path, on, &error))
+                showError(error);
+        });
+}
+
+void ParameterDock::addText(const QString& label, const QString& value,
+                            std::function<void(const QString&)> apply) {
+    auto* e = new QLineEdit(value, m_body);
+    connect(e, &QLineEdit::editingFinished, this, [e, apply, value] {
+        if (e->text() != value)
+            apply(e->text());
+    });
+    m_form->addRow(label + ":", e);
+}
+
+void ParameterDock::addChoice(const QString& label, const QStringList& values,
+                              const QString& current, std::function<void(const QString&)> apply) {
+    auto* c = new QComboBox(m_body);
+    c->addItems(values);
+    c->setCurrentText(current);
+    connect(c, &QComboBox::currentTextChanged, this, [apply](const QString& v) { apply(v); });
+    m_form->addRow(label + ":", c);
+}
+
+void ParameterDock::addElementRows(const ElementData& e, const QString& path, Coordinate c) {
+    const ElementType* t = findElementType(e.type);
+    if (!t) {
+        m_form->addRow(new QLabel(tr("Unknown element type %1").arg(QString::fromStdString(e.type))));
+        return;
+    }
+    for (const auto& p : t->params) {
+        units::DisplayUnit u = units::forQuantity(p.quantity, c);
+        if (p.quantity == Quantity::Coefficient)
+            u.symbol = QString::fromStdString(p.unit);
+        QString tip = QString::fromStdString(p.tooltip);
+        if (!p.unit.empty())
+            tip += tr(" (stored in %1)").arg(QString::fromStdString(p.unit));
+        addNumber(path + "." + QString::fromStdString(p.key), QString::fromStdString(p.label), u,
+                  p.logScale, p.bound != Bound::Any, tip, p.balanceAllowed, p.integer);
+    }
+    for (const auto& ch : t->choices) {
+        QStringList values;
+        for (const auto& v : ch.values)
+            values << QString::fromStdString(v);
+        const QString key = QString::fromStdString(ch.key);
+        addChoice(QString::fromStdString(ch.label), values,
+                  QString::fromStdString(e.choice(ch.key, ch.defaultValue)),
+                  [this, path, key](const QString& v) {
+                      Design d = m_project->committedDesign();
+                      // Only top-level elements carry choices in the current catalogue.
+                      const bool added = path.startsWith("added");
+                      const int i = path.section('[', 1).section(']', 0, 0).toInt();
+                      auto& list = added ? d.added : d.original;
+                      list[static_cast<std::size_t>(i)].choices[key.toStdString()] = v.toStdString();
+                      m_project->editDesign(d, tr("Set %1.%2").arg(path, key));
+                  });
+    }
+    if (t->hasExpression) {
+        const bool added = path.startsWith("added");
+        const int i = path.section('[', 1).section(']', 0, 0).toInt();
+        addText(tr("Energy U(q)"), QString::fromStdString(e.expression),
+                [this, added, i](const QString& v) {
+                    Design d = m_project->committedDesign();
+                    auto& list = added ? d.added : d.original;
+                    list[static_cast<std::size_t>(i)].expression = v.toStdString();
+                    m_project->editDesign(d, tr("Edit expression"));
+                });
+        for (const auto& [name, value] : e.constants)
+            addNumber(path + ".constants." + QString::fromStdString(name),
+                      QString::fromStdString(name), {}, false, false, tr("Named constant"), false);
+    }
+    if (t->hasTable)
+        m_form->addRow(tr("Points:"), new QLabel(tr("%1 measured points%2")
+                                                     .arg(e.points.size())
+                                                     .arg(e.pointsFile.empty()
+                                                              ? QString()
+                                                              : tr(" from %1").arg(QString::fromStdString(e.pointsFile))),
+                                                 m_body));
+    for (std::size_t k = 0; k < e.children.size(); ++k) {
+        const ElementType* ct = findElementType(e.children[k].type);
+        auto* head = new QLabel(tr("<b>Series element %1: %2</b>")
+                                    .arg(k + 1)
+                                    .arg(ct ? QString::fromStdString(ct->label) : QString()),
+                                m_body);
+        m_form->addRow(head);
+        addElementRows(e.children[k], path + QStringLiteral(".elements[%1]").arg(k), c);
+    }
+    addNumber(path + ".center", tr("Center"), units::forCoordinate(c), false, false,
+              tr("The element's own zero: its potential is evaluated at q − center"), false);
+}
+
+QString ParameterDock::structureKey() const {
+    const Design& d = m_project->committedDesign();
+    QString key = QStringLiteral("%1/%2/%3/%4/")
+                      .arg(int(m_selection.kind))
+                      .arg(m_selection.added)
+                      .arg(m_selection.index)
+                      .arg(int(d.payload.coordinate));
+    if (m_selection.kind == DesignSelection::Element) {
+        const auto& list = m_selection.added ? d.added : d.original;
+        if (m_selection.index >= 0 && m_selection.index < static_cast<int>(list.size())) {
+            const ElementData& e = list[static_cast<std::size_t>(m_selection.index)];
+            auto add = [&](auto&& self, const ElementData& x) -> void {
+                key += QString::fromStdString(x.type + "|" + x.name + "|" + x.expression + "|");
+                for (const auto& [k, v] : x.choices)
+                    key += QString::fromStdString(k + "=" + v + ";");
+                for (const auto& [k, v] : x.constants)
+                    key += QString::fromStdString(k + ";");
+                key += QString::number(x.points.size());
+                for (const auto& c : x.children)
+                    self(self, c);
+            };
+            add(add, e);
+        }
+    } else if (m_selection.kind == DesignSelection::Design) {
+        key += QString::fromStdString(d.title + "|" + d.description);
+    } else if (m_selection.kind == DesignSelection::Payload) {
+        key += QString::number(int(d.payload.orientation));
+    }
+    return key;
+}
+
+void ParameterDock::rebuild() {
+    m_structureKey = structureKey();
+    m_rows.clear();
+    // The old widgets may be the sender of the signal that led here: delete them later.
+    if (QWidget* old = m_scroll->takeWidget())
+        old->deleteLater();
+    m_body = new QWidget;
+    m_form = new QFormLayout(m_body);
+    m_form->setLabelAlignment(Qt::AlignRight);
+    m_form->setFieldGrowthPolicy(QFormLayout::ExpandingFieldsGrow);
+    const Design& d = m_project->committedDesign();
+    const Coordinate c = d.payload.coordinate;
+    switch (m_selection.kind) {
+    case DesignSelection::None:
+        m_title->setText(tr("Select an item of the design tree."));
+        break;
+    case DesignSelection::Design:
+        m_title->setText(tr("Design"));
+        addText(tr("Title"), QString::fromStdString(d.title), [this](const QString& v) {
+            Design x = m_project->committedDesign();
+            x.title = v.toStdString();
+            m_project->editDesign(x, tr("Edit title"));
+        });
+        addText(tr("Description"), QString::fromStdString(d.description),
+                [this](const QString& v) {
+                    Design x = m_project->committedDesign();
+                    x.description = v.toStdString();
+                    m_project->editDesign(x, tr("Edit description"));
+                });
+        addNumber("operating_point", tr("Operating point"), units::forCoordinate(c), false, false,
+                  tr("Where the stable equilibrium is looked for"), false);
+        addNumber("range[0]", tr("Range from"), units::forCoordinate(c), false, false,
+                  tr("Lower end of the analysed range of q"), false);
+        addNumber("range[1]", tr("Range to"), units::forCoordinate(c), false, false,
+                  tr("Upper end of the analysed range of q"), false);
+        addNumber("excitation.amplitude", tr("Excitation amplitude"), units::forCoordinate(c),
+                  true, true, tr("Base amplitude Y"), false);
+        addNumber("excitation.f_min", tr("Frequency from"), hz(), true, true, tr("FRF grid start"),
+                  false);
+        addNumber("excitation.f_max", tr("Frequency to"), hz(), true, true, tr("FRF grid end"),
+                  false);
+        break;
+    case DesignSelection::Payload:
+        m_title->setText(tr("Payload and damping"));
+        addNumber("payload.mass", tr("Mass"), {QStringLiteral("kg"), 1.0}, true, true,
+                  tr("Isolated mass"), false);
+        addChoice(tr("Coordinate"), {"translation", "rotation"}, coordinateName(c),
+                  [this](const QString& v) {
+                      Design x = m_project->committedDesign();
+                      x.payload.coordinate =
+                          v == "rotation" ? Coordinate::Rotation : Coordinate::Translation;
+                      m_project->editDesign(x, tr("Set coordinate %1").arg(v));
+                  });
+        addChoice(tr("Orientation"), {"vertical", "horizontal"},
+                  orientationName(d.payload.orientation), [this](const QString& v) {
+                      Design x = m_project->committedDesign();
+                      x.payload.orientation =
+                          v == "horizontal" ? Orientation::Horizontal : Orientation::Vertical;
+                      m_project->editDesign(x, tr("Set orientation %1").arg(v));
+                  });
+        if (c == Coordinate::Rotation)
+            addNumber("payload.arm", tr("Arm"), {QStringLiteral("mm"), 1e3}, false, true,
+                      tr("Distance of the payload from the hinge"), false);
+        addNumber("gravity", tr("Gravity"), {QStringLiteral("m/s²"), 1.0}, false, true,
+                  tr("Gravitational acceleration"), false);
+        addNumber("damping.viscous", tr("Viscous damping"),
+                  {c == Coordinate::Rotation ? QStringLiteral("N·m·s/rad") : QStringLiteral("N·s/m"),
+                   1.0},
+                  false, true, tr("Viscous damping coefficient c"), false);
+        break;
+    case DesignSelection::Element: {
+        const auto& list = m_selection.added ? d.added : d.original;
+        if (m_selection.index < 0 || m_selection.index >= static_cast<int>(list.size())) {
+            m_title->setText(tr("Select an item of the design tree."));
+            break;
+        }
+        const ElementData& e = list[static_cast<std::size_t>(m_selection.index)];
+        const QString path = QStringLiteral("%1[%2]")
+                                 .arg(m_selection.added ? "added" : "original")
+                                 .arg(m_selection.index);
+        const ElementType* t = findElementType(e.type);
+        m_title->setText(QStringLiteral("%1 (%2)").arg(
+            t ? QString::fromStdString(t->label) : QString::fromStdString(e.type), path));
+        if (t) {
+            auto* desc = new QLabel(QString::fromStdString(t->description), m_body);
+            desc->setWordWrap(true);
+            desc->setStyleSheet("color:#555;");
+            m_form->addRow(desc);
+        }
+        const bool added = m_selection.added;
+        const int index = m_selection.index;
+        addText(tr("Name"), QString::fromStdString(e.name), [this, added, index](const QString& v) {
+            Design x = m_project->committedDesign();
+            auto& l = added ? x.added : x.original;
+            l[static_cast<std::size_t>(index)].name = v.toStdString();
+            m_project->editDesign(x, tr("Rename to %1").arg(v));
+        });
+        addElementRows(e, path, c);
+        break;
+    }
+    }
+    m_scroll->setWidget(m_body);
+    refreshValues();
+}
+
+void ParameterDock::refreshValues() {
+    const Design& d = m_project->design();
+    // Solved "balance" values are shown greyed with their solved value.
+    std::optional<Design> resolved;
+    try {
+        resolved = Model::build(d).design();
+    } catch (const DesignError&) {
+    }
+    for (auto it = m_rows.begin(); it != m_rows.end(); ++it) {
+        Row& r = it.value();
+        const std::string p = it.key().toStdString();
+        bool balanced = false;
+        double v = std::numeric_limits<double>::quiet_NaN();
+        try {
+            balanced = isBalanced(d, p);
+            if (balanced) {
+                if (resolved)
+                    v = getParameter(*resolved, p);
+            } else {
+                v = getParameter(d, p);
+            }
+        } catch (const DesignError&) {
+        }
+        const QSignalBlocker b1(r.spin), b2(r.slider);
+        if (std::isfinite(v))
+            r.spin->setValue(v * r.unit.factor);
+        r.spin->setEnabled(!balanced);
+        r.slider->setEnabled(!balanced);
+        if (r.balance) {
+            const QSignalBlocker b3(r.balance);
+            r.balance->setChecked(balanced);
+        }
+        if (!r.slider->isSliderDown()) {
+            r.sliderBase = std::isfinite(v) ? v : 0.0;
+            if (r.log && !(r.sliderBase > 0))
+                r.sliderBase = 1.0;
+            r.slider->setValue(valueToSlider(r, v));
+        }
+    }
+}
+
+} // namespace isolab

@@ -1,0 +1,62 @@
+#include "Units.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace isolab::units {
+
+DisplayUnit forCoordinate(Coordinate c) {
+    if (c == Coordinate::Rotation)
+        return {QStringLiteral("°"), 180.0 / std::numbers::pi};
+    return {QStringLiteral("mm"), 1e3};
+}
+
+DisplayUnit forStiffness(Coordinate c) {
+    if (c == Coordinate::Rotation)
+        return {QStringLiteral("N·m/rad"), 1.0};
+    return {QStringLiteral("N/mm"), 1e-3};
+}
+
+DisplayUnit forQuantity(Quantity q, Coordinate c) {
+    switch (q) {
+    case Quantity::Dimensionless:
+    case Quantity::Count:
+        return {QString(), 1.0};
+    case Quantity::Length:
+        return {QStringLiteral("mm"), 1e3};
+    case Quantity::Angle:
+        return {QStringLiteral("°"), 180.0 / std::numbers::pi};
+    case Quantity::Mass:
+        return {QStringLiteral("kg"), 1.0};
+    case Quantity::Force:
+        return c == Coordinate::Rotation ? DisplayUnit{QStringLiteral("N·m"), 1.0}
+                                         : DisplayUnit{QStringLiteral("N"), 1.0};
+    case Quantity::Stiffness:
+        return forStiffness(c);
+    case Quantity::Pressure:
+        return {QStringLiteral("kPa"), 1e-3};
+    case Quantity::Area:
+        return {QStringLiteral("cm²"), 1e4};
+    case Quantity::Volume:
+        return {QStringLiteral("L"), 1e3};
+    case Quantity::FlexuralRigidity:
+        return {QStringLiteral("N·m²"), 1.0};
+    case Quantity::MagneticMoment:
+        return {QStringLiteral("A·m²"), 1.0};
+    case Quantity::Coefficient:
+        return {QString(), 1.0};
+    }
+    return {QString(), 1.0};
+}
+
+QString format(double si, const DisplayUnit& u, int digits) {
+    if (!std::isfinite(si))
+        return QStringLiteral("—");
+    const double v = si * u.factor;
+    QString s = QString::number(v, 'g', digits);
+    if (u.symbol.isEmpty())
+        return s;
+    return u.symbol == QStringLiteral("°") ? s + u.symbol : s + QChar(0x202F) + u.symbol;
+}
+
+} // namespace isolab::units
