@@ -23,6 +23,7 @@
 #include <boost/math/special_functions/ellint_d.hpp>
 #include <boost/math/tools/roots.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -69,7 +70,9 @@ template <int N> void ellipticSeries(double m0, Jet<N>& K, Jet<N>& D) {
             for (int j = 0; j <= N; ++j) {
                 K.c[j] += a * b[j];
                 D.c[j] += d * b[j];
-                largest = std::max(largest, std::abs(a * b[j]) / (std::abs(K.c[j]) + 1e-300));
+                // Every coefficient of both series is positive: relative size of the terms.
+                largest = std::max({largest, a * b[j] / (K.c[j] + 1e-300),
+                                    d * b[j] / (D.c[j] + 1e-300)});
             }
             if (n > N && largest < 1e-18)
                 break;
