@@ -41,8 +41,8 @@ struct Scales {
     double fTol = 0; ///< |F| below this is "zero" (tangent roots, indifferent intervals)
 };
 
-Scales scalesOf(const Model& model, const std::vector<PointValue>& orig,
-                const std::vector<PointValue>& added) {
+Scales scalesOf(const Model& model, const std::vector<double>& origF,
+                const std::vector<double>& addedF) {
     Scales s;
     s.lo = model.design().range[0];
     s.hi = model.design().range[1];
@@ -51,8 +51,8 @@ Scales scalesOf(const Model& model, const std::vector<PointValue>& orig,
     // Force scale: what the individual contributions reach over the range (the total may be
     // a small difference of large terms, e.g. weight against preload).
     double fmag = model.stiffnessScale() * s.halfWidth;
-    for (std::size_t i = 0; i < orig.size(); ++i)
-        fmag = std::max({fmag, std::abs(orig[i].F), std::abs(added[i].F)});
+    for (std::size_t i = 0; i < origF.size(); ++i)
+        fmag = std::max({fmag, std::abs(origF[i]), std::abs(addedF[i])});
     s.fTol = 1e-10 * fmag;
     return s;
 }
@@ -155,20 +155,16 @@ Curves computeCurves(const Model& model, int points) {
     return c;
 }
 
-StaticResult analyzeStatics(const Model& model) {
+namespace {
+
+StaticResult analyzeSamples(const Model& model, const std::vector<double>& qs,
+                            const std::vector<double>& origF,
+                            const std::vector<double>& addedF, const std::vector<double>& totF,
+                            const std::vector<double>& totK) {
     StaticResult r;
-    const int n = kScanIntervals;
+    const int n = static_cast<int>(qs.size()) - 1;
     const double lo = model.design().range[0], hi = model.design().range[1];
-    std::vector<double> qs(n + 1);
-    std::vector<PointValue> orig(n + 1), added(n + 1), tot(n + 1);
-    for (int i = 0; i <= n; ++i) {
-        const auto k = static_cast<std::size_t>(i);
-        qs[k] = i == n ? hi : lo + (hi - lo) * i / n;
-        orig[k] = model.eval(Group::Original, qs[k]);
-        added[k] = model.eval(Group::Added, qs[k]);
-        tot[k] = {orig[k].U + added[k].U, orig[k].F + added[k].F, orig[k].K + added[k].K};
-    }
-    const Scales sc = scalesOf(model, orig, added);
+    const Scales sc = scalesOf(model, origF, addedF);
     const double q0 = model.design().operatingPoint;
     auto F = [&](double q) { return model.eval(Group::Total, q).F; };
     auto K = [&](double q) { return model.eval(Group::Total, q).K; };
@@ -176,7 +172,7 @@ StaticResult analyzeStatics(const Model& model) {
     // Indifferent intervals: runs of at least three samples where F and K both vanish.
     std::vector<bool> flat(n + 1);
     for (std::size_t k = 0; k <= static_cast<std::size_t>(n); ++k)
-        flat[k] = std::abs(tot[k].F) <= sc.fTol && std::abs(tot[k].K) <= sc.kTol;
+        flat[k] = std::abs(totF[k]) <= sc.fTol && std::abs(totK[k]) <= sc.kTol;
     std::vector<bool> inRun(n + 1, false);
     std::vector<std::array<double, 2>> runs;
     for (std::size_t k = 0; k <= static_cast<std::size_t>(n);) {
@@ -201,20 +197,20 @@ StaticResult analyzeStatics(const Model& model) {
     for (std::size_t k = 0; k <= static_cast<std::size_t>(n); ++k) {
         if (inRun[k])
             continue;
-        if (tot[k].F == 0) {
+        if (totF[k] == 0) {
             roots.push_back(qs[k]);
             continue;
         }
-        if (k == static_cast<std::size_t>(n) || inRun[k + 1] || tot[k + 1].F == 0)
+        if (k == static_cast<std::size_t>(n) || inRun[k + 1] || totF[k + 1] == 0)
             continue;
-        const double a = qs[k], b = qs[k + 1], fa = tot[k].F, fb = tot[k + 1].F;
+        const double a = qs[k], b = qs[k + 1], fa = totF[k], fb = totF[k + 1];
         if (opposite(fa, fb)) {
             roots.push_back(toms748(F, a, b, fa, fb));
             continue;
         }
-        if (!opposite(tot[k].K, tot[k + 1].K))
+        if (!opposite(totK[k], totK[k + 1]))
             continue;
-        const double qe = toms748(K, a, b, tot[k].K, tot[k + 1].K);
+        const double qe = toms748(K, a, b, totK[k], totK[k + 1]);
         const double fe = F(qe);
         if (opposite(fe, fa)) {
             roots.push_back(toms748(F, a, qe, fa, fe));
@@ -378,6 +374,39 @@ StaticResult analyzeStatics(const Model& model) {
     const Jet6 j = model.jet(Group::Total, op->q);
     r.taylor = TaylorCoefficients{2 * j.c[2], 3 * j.c[3], 4 * j.c[4]};
     return r;
+}
+
+} // namespace
+
+StaticResult analyzeStatics(const Model& model) {
+    const int n = kScanIntervals;
+    const double lo = model.design().range[0], hi = model.design().range[1];
+    std::vector<double> qs(n + 1), origF(n + 1), addedF(n + 1), totF(n + 1), totK(n + 1);
+    for (int i = 0; i <= n; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        qs[k] = i == n ? hi : lo + (hi - lo) * i / n;
+        const PointValue o = model.eval(Group::Original, qs[k]);
+        const PointValue a = model.eval(Group::Added, qs[k]);
+        origF[k] = o.F;
+        addedF[k] = a.F;
+        totF[k] = o.F + a.F;
+        totK[k] = o.K + a.K;
+    }
+    return analyzeSamples(model, qs, origF, addedF, totF, totK);
+}
+
+StaticResult analyzeStatics(const Model& model, const Curves& curves) {
+    const std::size_t m = curves.total.q.size();
+    const auto sized = [m](const Curve& c) {
+        return c.q.size() == m && c.F.size() == m && c.K.size() == m;
+    };
+    if (m < static_cast<std::size_t>(kScanIntervals) + 1 || !sized(curves.original) ||
+        !sized(curves.added) || !sized(curves.total) ||
+        curves.total.q.front() != model.design().range[0] ||
+        curves.total.q.back() != model.design().range[1])
+        return analyzeStatics(model); // too coarse or not this model's grid: scan afresh
+    return analyzeSamples(model, curves.total.q, curves.original.F, curves.added.F,
+                          curves.total.F, curves.total.K);
 }
 
 std::optional<OperatingPoint> originalAlone(const Design& design, std::string* reason) {

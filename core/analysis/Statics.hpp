@@ -78,6 +78,9 @@ struct StaticResult {
 /// Everything of SPEC §1.2 that needs no time integration and no period integral.
 /// Cheap: meant to run on every mouse move.
 StaticResult analyzeStatics(const Model& model);
+/// The same, scanning for equilibria on already computed curves (of this model, at least 401
+/// points; otherwise it scans afresh): saves the scan when the curves are drawn anyway.
+StaticResult analyzeStatics(const Model& model, const Curves& curves);
 
 /// Linear natural frequency of the original system alone (the design with its added system
 /// removed, "balance" re-solved), or nullopt with a reason when it has no stable equilibrium.

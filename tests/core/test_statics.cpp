@@ -237,6 +237,19 @@ private slots:
         QCOMPARE(s.operatingPointReason, e.reason);
     }
 
+    void curvesOverload_sameResult() {
+        const Model m = Model::build(bistable());
+        const StaticResult a = analyzeStatics(m);
+        const StaticResult b = analyzeStatics(m, computeCurves(m, 1001));
+        QCOMPARE(a.equilibria.size(), b.equilibria.size());
+        for (std::size_t i = 0; i < a.equilibria.size(); ++i)
+            QVERIFY(std::abs(a.equilibria[i].q - b.equilibria[i].q) < 1e-14);
+        QVERIFY(a.well && b.well && std::abs(a.well->depthJ - b.well->depthJ) < 1e-12);
+        // Too coarse curves: scanned afresh, same answer.
+        const StaticResult c = analyzeStatics(m, computeCurves(m, 11));
+        QCOMPARE(c.equilibria.size(), a.equilibria.size());
+    }
+
     void curves_totalIsTheSum() {
         const Model m = Model::build(driverSeat());
         const Curves c = computeCurves(m, 101);
