@@ -36,7 +36,8 @@ double slope(const Model& model, const Jet6& jt, double qt, double dir, double E
     double p = 0, t = 1;
     double last = 0;
     for (int k = 1; k <= 6; ++k) {
-        const double term = -jt.c[static_cast<std::size_t>(k)] * t * (dir > 0 ? 1.0 : (k % 2 ? -1.0 : 1.0));
+        const double term =
+            -jt.c[static_cast<std::size_t>(k)] * t * (dir > 0 ? 1.0 : (k % 2 ? -1.0 : 1.0));
         p += term;
         if (k >= 5)
             last += std::abs(term);
@@ -48,8 +49,8 @@ double slope(const Model& model, const Jet6& jt, double qt, double dir, double E
 }
 
 /// The period for turning points q+ = qOp + amplitude and q− in [lo, hi] (U(lo) ≥ E > U(hi)).
-PeriodOutcome periodBetween(const Model& model, double qOp, double amplitude, double lo,
-                            double hi, double relTol) {
+PeriodOutcome periodBetween(const Model& model, double qOp, double amplitude, double lo, double hi,
+                            double relTol) {
     PeriodOutcome out;
     const double qp = qOp + amplitude;
     const double E = model.energy(Group::Total, qp);

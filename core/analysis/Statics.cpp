@@ -32,7 +32,9 @@ template <class Fn> double toms748(Fn f, double a, double b, double fa, double f
     return 0.5 * (r.first + r.second);
 }
 
-bool opposite(double a, double b) { return (a < 0 && b > 0) || (a > 0 && b < 0); }
+bool opposite(double a, double b) {
+    return (a < 0 && b > 0) || (a > 0 && b < 0);
+}
 
 struct Scales {
     double lo = 0, hi = 0;
@@ -117,10 +119,14 @@ bool isBarrier(const Equilibrium& e) {
 
 const char* toString(StabilityClass s) {
     switch (s) {
-    case StabilityClass::Stable: return "stable";
-    case StabilityClass::Neutral: return "neutral";
-    case StabilityClass::Unstable: return "unstable";
-    case StabilityClass::Bistable: return "bistable";
+    case StabilityClass::Stable:
+        return "stable";
+    case StabilityClass::Neutral:
+        return "neutral";
+    case StabilityClass::Unstable:
+        return "unstable";
+    case StabilityClass::Bistable:
+        return "bistable";
     }
     return "unstable";
 }
@@ -158,9 +164,8 @@ Curves computeCurves(const Model& model, int points) {
 namespace {
 
 StaticResult analyzeSamples(const Model& model, const std::vector<double>& qs,
-                            const std::vector<double>& origF,
-                            const std::vector<double>& addedF, const std::vector<double>& totF,
-                            const std::vector<double>& totK) {
+                            const std::vector<double>& origF, const std::vector<double>& addedF,
+                            const std::vector<double>& totF, const std::vector<double>& totK) {
     StaticResult r;
     const int n = static_cast<int>(qs.size()) - 1;
     const double lo = model.design().range[0], hi = model.design().range[1];
@@ -405,8 +410,8 @@ StaticResult analyzeStatics(const Model& model, const Curves& curves) {
         curves.total.q.front() != model.design().range[0] ||
         curves.total.q.back() != model.design().range[1])
         return analyzeStatics(model); // too coarse or not this model's grid: scan afresh
-    return analyzeSamples(model, curves.total.q, curves.original.F, curves.added.F,
-                          curves.total.F, curves.total.K);
+    return analyzeSamples(model, curves.total.q, curves.original.F, curves.added.F, curves.total.F,
+                          curves.total.K);
 }
 
 std::optional<OperatingPoint> originalAlone(const Design& design, std::string* reason) {

@@ -47,7 +47,8 @@ double signedFn(const Design& design, const std::string& path, double value) {
         const Equilibrium* e = nearestEquilibrium(s, m.design().operatingPoint);
         if (!e)
             return kNaN;
-        const double w = std::sqrt(std::abs(e->stiffness) / m.inertia(e->q)) / (2 * std::numbers::pi);
+        const double w =
+            std::sqrt(std::abs(e->stiffness) / m.inertia(e->q)) / (2 * std::numbers::pi);
         // Inside the neutral zone (|K| below 1e-9 of the scale, no higher derivative deciding)
         // follow the sign of K itself, so the signed fn stays continuous through it.
         if (e->neutral && e->stiffness > 0 && !m.internalInstability(e->q))
@@ -229,11 +230,11 @@ LoadSensitivity loadSensitivity(const Design& design, double m1, double m2, int 
                                 const Progress& progress) {
     LoadSensitivity r;
     if (steps < 1)
-        throw DesignError("", "load sensitivity needs at least 1 step, got " +
-                                  std::to_string(steps));
+        throw DesignError("",
+                          "load sensitivity needs at least 1 step, got " + std::to_string(steps));
     if (!(m1 > 0) || !(m2 > 0) || !std::isfinite(m1) || !std::isfinite(m2))
-        throw DesignError("payload.mass", "the masses must be positive, got " + fmt(m1) +
-                                              " … " + fmt(m2));
+        throw DesignError("payload.mass",
+                          "the masses must be positive, got " + fmt(m1) + " … " + fmt(m2));
     // "balance" is solved at the design mass, then frozen for every other mass.
     const Design base = Model::build(design).design();
     const double step = base.recenter.step > 0 ? base.recenter.step : 0.005;

@@ -18,7 +18,9 @@ namespace {
 constexpr double pi = std::numbers::pi;
 constexpr double g0 = 9.81;
 
-double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
+double rel(double a, double b) {
+    return std::abs(a - b) / std::abs(b);
+}
 
 Design pendulum(Coordinate coord, double l) {
     Design d;
@@ -137,7 +139,8 @@ private slots:
             const double th = deg * pi / 180;
             const double tt = periodAtAmplitude(mt, 0, l * std::sin(th));
             const double tr = periodAtAmplitude(mr, 0, th);
-            QVERIFY2(rel(tt, tr) < 1e-9, qPrintable(QString("%1: %2 vs %3").arg(deg).arg(tt).arg(tr)));
+            QVERIFY2(rel(tt, tr) < 1e-9,
+                     qPrintable(QString("%1: %2 vs %3").arg(deg).arg(tt).arg(tr)));
             QVERIFY(rel(tr, pendulumPeriod(l, th)) < 1e-9);
         }
     }
@@ -155,8 +158,9 @@ private slots:
         const FrequencyCurve c = fnVsAmplitude(m, s, amps);
         for (std::size_t i = 0; i < amps.size(); ++i) {
             const double fn = constant * std::sqrt(eps) * amps[i] / (2 * pi);
-            QVERIFY2(rel(c.points[i].fnHz, fn) < 1e-9,
-                     qPrintable(QString("a %1: %2 vs %3").arg(amps[i]).arg(c.points[i].fnHz).arg(fn)));
+            QVERIFY2(
+                rel(c.points[i].fnHz, fn) < 1e-9,
+                qPrintable(QString("a %1: %2 vs %3").arg(amps[i]).arg(c.points[i].fnHz).arg(fn)));
         }
         // fn → 0 as a → 0, and the a = 0 point is the linear limit 0.
         const FrequencyCurve z = fnVsAmplitude(m, s, {0.0});
@@ -176,7 +180,9 @@ private slots:
             const double t = periodAtAmplitude(m, 0, a, 1e-10, &qMinus);
             double qMinRk = 0;
             const double tRk = rk4Period(m, a, &qMinRk);
-            QVERIFY2(rel(t, tRk) < 1e-9, qPrintable(QString("a %1: %2 vs %3").arg(a).arg(t, 0, 'g', 12).arg(tRk, 0, 'g', 12)));
+            QVERIFY2(rel(t, tRk) < 1e-9,
+                     qPrintable(
+                         QString("a %1: %2 vs %3").arg(a).arg(t, 0, 'g', 12).arg(tRk, 0, 'g', 12)));
             QVERIFY(std::abs(qMinus - qMinRk) < 1e-6 * a);
             QVERIFY(qMinus < -a); // k2 > 0: softer for q < 0, so the well reaches farther out there
             const FrequencyCurve c = fnVsAmplitude(m, s, {a});

@@ -14,7 +14,9 @@ namespace {
 constexpr double pi = std::numbers::pi;
 constexpr double g0 = 9.81;
 
-double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
+double rel(double a, double b) {
+    return std::abs(a - b) / std::abs(b);
+}
 
 Design driverSeat() {
     Design d;
@@ -41,7 +43,8 @@ class TestStudies : public QObject {
     Q_OBJECT
 private slots:
     void sweep_obliqueStiffness() {
-        const SweepResult r = sweepParameter(driverSeat(), "added[0].stiffness", 1000, 5000, 5, true);
+        const SweepResult r =
+            sweepParameter(driverSeat(), "added[0].stiffness", 1000, 5000, 5, true);
         QCOMPARE(QString::fromStdString(r.status), QString("ok"));
         QCOMPARE(r.points.size(), std::size_t(5));
         for (const auto& p : r.points) {
@@ -61,15 +64,18 @@ private slots:
             }
         }
         QVERIFY(r.points[0].ok);
-        QVERIFY_THROWS_EXCEPTION(DesignError, sweepParameter(driverSeat(), "added[7].stiffness", 0, 1, 3));
-        QVERIFY_THROWS_EXCEPTION(DesignError, sweepParameter(driverSeat(), "added[0].stiffness", 1, 2, 0));
+        QVERIFY_THROWS_EXCEPTION(DesignError,
+                                 sweepParameter(driverSeat(), "added[7].stiffness", 0, 1, 3));
+        QVERIFY_THROWS_EXCEPTION(DesignError,
+                                 sweepParameter(driverSeat(), "added[0].stiffness", 1, 2, 0));
     }
 
     void sweep_cancel() {
         std::atomic<bool> stop{true};
         Progress pr;
         pr.cancel = &stop;
-        const SweepResult r = sweepParameter(driverSeat(), "added[0].stiffness", 1, 2, 10, false, pr);
+        const SweepResult r =
+            sweepParameter(driverSeat(), "added[0].stiffness", 1, 2, 10, false, pr);
         QCOMPARE(QString::fromStdString(r.status), QString("cancelled"));
         QVERIFY(r.points.empty());
         int calls = 0;
@@ -115,7 +121,8 @@ private slots:
         QVERIFY(!no.ok);
         QVERIFY(QString::fromStdString(no.reason).contains("no value in"));
         // Explicit bracket, other parameter: the seat spring itself.
-        const SolveResult s = solveForFn(driverSeat(), "original[0].stiffness", 1.0, {{5000, 20000}});
+        const SolveResult s =
+            solveForFn(driverSeat(), "original[0].stiffness", 1.0, {{5000, 20000}});
         const double ks = 80 * std::pow(2 * pi, 2) - 2 * 2000 * (1 - 0.15 / 0.0602);
         QVERIFY2(s.ok, s.reason.c_str());
         QVERIFY(rel(s.value, ks) < 1e-9);
@@ -144,7 +151,8 @@ private slots:
         for (const auto& p : r.points) {
             const double sag = -(p.mass - 80) * g0 / 9128;
             // Continuous: the oblique springs follow the sag, so K stays the combined value.
-            QVERIFY(p.fnContinuous && rel(*p.fnContinuous, std::sqrt(kc / p.mass) / (2 * pi)) < 1e-9);
+            QVERIFY(p.fnContinuous &&
+                    rel(*p.fnContinuous, std::sqrt(kc / p.mass) / (2 * pi)) < 1e-9);
             QVERIFY(p.qContinuous && std::abs(*p.qContinuous - sag) < 1e-12);
             QVERIFY(p.fnRatchet && p.qRatchet);
             // None: off centre the oblique springs are stiffer (their negative stiffness fades).
