@@ -250,6 +250,28 @@ private slots:
         QCOMPARE(c.equilibria.size(), a.equilibria.size());
     }
 
+    void seriesInternalNodeUnstable() {
+        // Spring 300 N/m in series with −500 N/m: the chain's stiffness 300·(−500)/(−200) =
+        // 750 N/m looks stable, but the massless node between them has ka + kb = −200 < 0.
+        Design d = horizontal(0);
+        ElementData ser = defaultElement("series");
+        ser.children = {defaultElement("linear_spring"), polynomial(-500, 0, 0)};
+        ser.children[0].numbers = {{"stiffness", 300}, {"preload", 0}};
+        ser.children[0].balance.clear();
+        d.original[0] = ser;
+        const Model m = Model::build(d);
+        const StaticResult s = analyzeStatics(m);
+        QCOMPARE(s.equilibria.size(), std::size_t(1));
+        QVERIFY(near(s.equilibria[0].stiffness, 750, 1e-9));
+        QVERIFY(!s.equilibria[0].stable);
+        QVERIFY(!s.equilibria[0].reason.empty());
+        QVERIFY(!s.operatingPoint);
+        // The same chain with a stable node (+500 N/m): stable, K = 300·500/800.
+        d.original[0].children[1] = polynomial(500, 0, 0);
+        const StaticResult t = analyzeStatics(Model::build(d));
+        QVERIFY(t.operatingPoint && near(t.operatingPoint->stiffness, 187.5, 1e-9));
+    }
+
     void curves_totalIsTheSum() {
         const Model m = Model::build(driverSeat());
         const Curves c = computeCurves(m, 101);
