@@ -8,6 +8,7 @@
 #include "Project.h"
 #include "ProjectFile.h"
 #include "ResultsPanel.h"
+#include "Units.h"
 #include "docks/DesignTreeDock.h"
 #include "docks/ParameterDock.h"
 
@@ -82,7 +83,7 @@ void MainWindow::buildDocks() {
     resultsDock->setWidget(m_results);
     addDockWidget(Qt::RightDockWidgetArea, resultsDock);
 
-    auto* forceDock = new QDockWidget(tr("Force && stiffness"), this);
+    auto* forceDock = new QDockWidget(tr("Force & stiffness"), this);
     forceDock->setObjectName("ForceStiffnessDock");
     m_forceView = new ForceStiffnessView(forceDock);
     forceDock->setWidget(m_forceView);
@@ -192,7 +193,9 @@ void MainWindow::onCheapResults(const std::shared_ptr<const CheapResults>& r) {
     s.originalAloneReason = r->originalAloneReason;
     s.fnAtExcitationHz = r->fnAtExcitationHz;
     m_results->setSummary(s);
-    m_statusFn->setText(lin ? tr("fn = %1 Hz  ·  %2").arg(*lin, 0, 'g', 4).arg(toString(r->statics.stability))
+    m_statusFn->setText(lin ? tr("fn = %1  ·  %2")
+                                  .arg(units::format(*lin, {QStringLiteral("Hz"), 1.0}),
+                                       QString::fromLatin1(toString(r->statics.stability)).toUpper())
                             : tr("no stable operating point"));
 }
 

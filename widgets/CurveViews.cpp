@@ -37,7 +37,11 @@ ForceStiffnessView::ForceStiffnessView(QWidget* parent) : QWidget(parent), m_plo
     m_stiffnessOriginal->setPen(QPen(plot::originalColor(), 1.5, Qt::DashLine));
     m_stiffnessOriginal->setName(tr("K original"));
     m_plot->legend->setVisible(true);
-    m_plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+    m_plot->legend->setBrush(QColor(255, 255, 255, 200));
+    QFont lf = m_plot->legend->font();
+    lf.setPointSizeF(8);
+    m_plot->legend->setFont(lf);
+    m_plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignRight);
 }
 
 void ForceStiffnessView::setData(const Curves& c, Coordinate coordinate) {

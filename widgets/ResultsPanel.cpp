@@ -89,7 +89,7 @@ void ResultsPanel::setSummary(const ResultsSummary& s) {
         return;
     }
     const auto& st = s.statics;
-    QString badge = toString(st.stability);
+    const QString badge = QString::fromLatin1(toString(st.stability)).toUpper();
     QString color = "#009e73";
     if (st.stability == StabilityClass::Neutral)
         color = "#b58900";

@@ -1,5 +1,6 @@
 #include "Units.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -53,7 +54,18 @@ QString format(double si, const DisplayUnit& u, int digits) {
     if (!std::isfinite(si))
         return QStringLiteral("—");
     const double v = si * u.factor;
-    QString s = QString::number(v, 'g', digits);
+    // Significant digits with trailing zeros kept ("1.000 Hz", not "1 Hz"): the digits shown
+    // say how many are meant.
+    QString s;
+    const double a = std::abs(v);
+    if (a == 0.0) {
+        s = QStringLiteral("0");
+    } else if (a >= 1e-4 && a < 1e7) {
+        const int decimals = std::clamp(digits - 1 - int(std::floor(std::log10(a))), 0, 12);
+        s = QString::number(v, 'f', decimals);
+    } else {
+        s = QString::number(v, 'e', digits - 1);
+    }
     if (u.symbol.isEmpty())
         return s;
     return u.symbol == QStringLiteral("°") ? s + u.symbol : s + QChar(0x202F) + u.symbol;

@@ -1,6 +1,7 @@
 #include "docks/ParameterDock.h"
 
 #include "Project.h"
+#include "ValueSpinBox.h"
 #include "model/Catalogue.hpp"
 #include "model/Model.hpp"
 #include "model/ParamPath.hpp"
@@ -125,10 +126,11 @@ void ParameterDock::addNumber(const QString& path, const QString& label,
     auto* w = new QWidget(m_body);
     auto* h = new QHBoxLayout(w);
     h->setContentsMargins(0, 0, 0, 0);
-    r.spin = new QDoubleSpinBox(w);
-    r.spin->setDecimals(integer ? 0 : 6);
+    auto* spin = new ValueSpinBox(w);
+    if (integer)
+        spin->setSignificantDigits(12);
+    r.spin = spin;
     r.spin->setRange(positive ? 0.0 : -1e15, 1e15);
-    r.spin->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
     r.spin->setKeyboardTracking(false);
     r.spin->setSuffix(unit.symbol.isEmpty() ? QString() : QStringLiteral(" ") + unit.symbol);
     r.spin->setToolTip(tooltip);
