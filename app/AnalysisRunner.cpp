@@ -21,7 +21,7 @@ CheapResults computeCheapResults(const Design& design, int curvePoints, int ampl
     try {
         const Model& m = *r.model;
         r.curves = computeCurves(m, curvePoints);
-        r.statics = analyzeStatics(m);
+        r.statics = analyzeStatics(m, r.curves); // reuses the curves for the root scan
         if (r.statics.operatingPoint) {
             // 1e-7 is plenty for a plot and keeps a drag fluid; the CLI uses 1e-9.
             r.fnVsAmplitude =
