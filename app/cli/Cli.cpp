@@ -1,25 +1,31 @@
 #include "cli/Cli.h"
 
+#include "cli/CliSupport.h"
+#include "cli/Commands.h"
+#include "model/Design.hpp"
+
+#include <exception>
+
 namespace isolab::cli {
 
 const QList<Command>& commands() {
     static const QList<Command> table = {
         {"analyze", "FILE [--json] [--curves] [--amplitudes a1,a2,...]",
-         "statics, stability, natural frequency, fn vs amplitude", {}},
+         "statics, stability, natural frequency, fn vs amplitude", runAnalyze},
         {"frf", "FILE [--method linear|time|hb] [--direction up|down|both] "
                 "[--frequencies f1,...] [--json | --csv OUT]",
-         "base-excitation transmissibility", {}},
+         "base-excitation transmissibility", runFrf},
         {"free", "FILE [--initial Q0] [--duration S] [--json | --csv OUT]",
-         "free response from an initial displacement", {}},
+         "free response from an initial displacement", runFree},
         {"sweep", "FILE --param PATH --from X --to Y --steps N [--frf] [--json | --csv OUT]",
-         "fn, stability (and peak T) against one parameter", {}},
+         "fn, stability (and peak T) against one parameter", runSweep},
         {"solve", "FILE --param PATH --target-fn F [--bracket X,Y] [--json]",
-         "the parameter value that gives a target natural frequency", {}},
+         "the parameter value that gives a target natural frequency", runSolve},
         {"load-sensitivity", "FILE --from M1 --to M2 --steps N [--json | --csv OUT]",
-         "fn against payload mass, for each re-centring mode", {}},
+         "fn against payload mass, for each re-centring mode", runLoadSensitivity},
         {"report", "FILE -o REPORT.pdf", "vector PDF design report", {}},
-        {"validate", "FILE", "check a project file; prints ok or every problem", {}},
-        {"examples", "", "list the bundled examples", {}},
+        {"validate", "FILE", "check a project file; prints ok or every problem", runValidate},
+        {"examples", "", "list the bundled examples", runExamples},
     };
     return table;
 }
@@ -78,7 +84,22 @@ int run(const QStringList& args, Io& io) {
             io.err << "isolab " << a << ": not built yet\n";
             return BadInput;
         }
-        return c.run(args.mid(2), io);
+        // Every failure ends here as one line on stderr and the exit code of SPEC §3.
+        try {
+            return c.run(args.mid(2), io);
+        } catch (const HelpRequested& h) {
+            io.out << h.text;
+            return Ok;
+        } catch (const CliError& e) {
+            io.err << "isolab " << a << ": " << QString::fromUtf8(e.what()) << "\n";
+            return e.code();
+        } catch (const DesignError& e) {
+            io.err << "isolab " << a << ": " << QString::fromUtf8(e.what()) << "\n";
+            return BadInput;
+        } catch (const std::exception& e) {
+            io.err << "isolab " << a << ": " << QString::fromUtf8(e.what()) << "\n";
+            return AnalysisFailed;
+        }
     }
     io.err << "isolab: unknown command \"" << a << "\" (see isolab --help)\n";
     return BadInput;

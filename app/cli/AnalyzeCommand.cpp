@@ -1,0 +1,161 @@
+// isolab analyze FILE [--json] [--curves] [--amplitudes a1,a2,…]: the statics of SPEC §1.2.
+#include "cli/CliSupport.h"
+#include "cli/Commands.h"
+
+#include "analysis/Period.hpp"
+#include "analysis/Statics.hpp"
+#include "model/Model.hpp"
+
+#include <cmath>
+
+namespace isolab::cli {
+namespace {
+
+QJsonObject curveJson(const Curve& c) {
+    return {{"q", numArray(c.q)}, {"U", numArray(c.U)}, {"F", numArray(c.F)}, {"K", numArray(c.K)}};
+}
+
+/// fn for reading: three decimals (1.000 Hz), "—" when not finite.
+QString hz(double f) { return std::isfinite(f) ? QString::number(f, 'f', 3) : QStringLiteral("—"); }
+
+QString statusOf(const StaticResult& s) {
+    if (s.operatingPoint)
+        return "ok";
+    return "no_stable_operating_point";
+}
+
+} // namespace
+
+int runAnalyze(const QStringList& args, Io& io) {
+    const Options opt("analyze", args,
+                      {{"--json", "", "print the results as JSON (the keys of SPEC §1.2)"},
+                       {"--curves", "", "include U, F, K of original/added/total on the range"},
+                       {"--amplitudes", "A1,A2,...",
+                        "amplitudes (q units) for fn vs amplitude; default: a grid up to the "
+                        "escape amplitude"}});
+    const ProjectDocument doc = loadProject(opt.file(), io);
+    const Model model = Model::build(doc.design);
+    const Curves curves = computeCurves(model);
+    const StaticResult st = analyzeStatics(model, curves);
+
+    FrequencyCurve fva;
+    if (st.operatingPoint) {
+        std::vector<double> amps = opt.numberList("--amplitudes");
+        for (double a : amps)
+            if (!(a > 0))
+                throw usageError("--amplitudes: every amplitude must be positive");
+        if (amps.empty())
+            amps = defaultAmplitudes(model, st);
+        fva = fnVsAmplitude(model, st, amps);
+    }
+    const QString status = statusOf(st);
+    const QString reason = QString::fromStdString(st.operatingPointReason);
+
+    if (opt.has("--json")) {
+        QJsonObject o;
+        o.insert("status", status);
+        if (st.operatingPoint) {
+            const auto& p = *st.operatingPoint;
+            o.insert("operating_point", QJsonObject{{"q", num(p.q)},
+                                                    {"stiffness", num(p.stiffness)},
+                                                    {"inertia", num(p.inertia)},
+                                                    {"fn_hz", num(p.fnHz)}});
+        } else {
+            o.insert("operating_point", QJsonValue::Null);
+            o.insert("reason", reason);
+        }
+        QJsonArray eq;
+        for (const auto& e : st.equilibria) {
+            QJsonObject j{{"q", num(e.q)},
+                          {"stiffness", num(e.stiffness)},
+                          {"stable", e.stable},
+                          {"neutral", e.neutral}};
+            if (!e.reason.empty())
+                j.insert("reason", QString::fromStdString(e.reason));
+            eq.append(j);
+        }
+        o.insert("equilibria", eq);
+        o.insert("well", st.well ? QJsonValue(QJsonObject{
+                                       {"depth_j", num(st.well->depthJ)},
+                                       {"escape_amplitude", num(st.well->escapeAmplitude)}})
+                                 : QJsonValue(QJsonValue::Null));
+        o.insert("qzs_band", st.qzsBand
+                                 ? QJsonValue(QJsonArray{num(st.qzsBand->lo), num(st.qzsBand->hi)})
+                                 : QJsonValue(QJsonValue::Null));
+        o.insert("taylor", st.taylor ? QJsonValue(QJsonObject{{"k1", num(st.taylor->k1)},
+                                                              {"k2", num(st.taylor->k2)},
+                                                              {"k3", num(st.taylor->k3)}})
+                                     : QJsonValue(QJsonValue::Null));
+        QJsonArray fv;
+        for (const auto& p : fva.points)
+            fv.append(QJsonObject{{"amplitude", num(p.amplitude)},
+                                  {"fn_hz", p.escapes ? QJsonValue(QJsonValue::Null) : num(p.fnHz)}});
+        o.insert("fn_vs_amplitude", fv);
+        if (opt.has("--curves"))
+            o.insert("curves", QJsonObject{{"original", curveJson(curves.original)},
+                                           {"added", curveJson(curves.added)},
+                                           {"total", curveJson(curves.total)}});
+        io.out << jsonText(o);
+    } else {
+        const Design& d = model.design();
+        io.out << QString::fromStdString(d.title.empty() ? opt.file().toStdString() : d.title)
+               << "\n\n";
+        if (auto b = model.balanced())
+            io.out << "balanced: " << QString::fromStdString(b->first) << " = "
+                   << cell(b->second, 8) << "\n";
+        if (st.operatingPoint) {
+            const auto& p = *st.operatingPoint;
+            io.out << "operating point: q = " << cell(p.q) << ", K = " << cell(p.stiffness)
+                   << ", A = " << cell(p.inertia) << ", fn = " << hz(p.fnHz) << " Hz\n";
+        } else {
+            io.out << "operating point: — (" << reason << ")\n";
+        }
+        if (model.hasAdded()) {
+            std::string why;
+            const auto alone = originalAlone(doc.design, &why);
+            io.out << "original system alone: fn = "
+                   << (alone ? hz(alone->fnHz) + " Hz" : "— (" + QString::fromStdString(why) + ")")
+                   << "\n";
+        }
+        io.out << "stability: " << toString(st.stability) << "\n";
+        if (st.well)
+            io.out << "well: depth " << cell(st.well->depthJ) << " J, escape amplitude "
+                   << cell(st.well->escapeAmplitude) << "\n";
+        io.out << "QZS band: "
+               << (st.qzsBand ? "[" + cell(st.qzsBand->lo) + ", " + cell(st.qzsBand->hi) + "]"
+                              : QStringLiteral("—"))
+               << "\n";
+        if (st.taylor)
+            io.out << "Taylor: k1 = " << cell(st.taylor->k1) << ", k2 = " << cell(st.taylor->k2)
+                   << ", k3 = " << cell(st.taylor->k3) << "\n";
+        io.out << "\nequilibria:\n";
+        Table eq({"q", "stiffness", "stable", "neutral", "note"});
+        for (const auto& e : st.equilibria)
+            eq.add({cell(e.q), cell(e.stiffness), e.stable ? "yes" : "no", e.neutral ? "yes" : "no",
+                    QString::fromStdString(e.reason)});
+        io.out << eq.text();
+        if (!fva.points.empty()) {
+            io.out << "\nfn vs amplitude:\n";
+            Table t({"amplitude", "fn_hz"});
+            for (const auto& p : fva.points)
+                t.add({cell(p.amplitude), p.escapes ? QStringLiteral("— (escapes)") : cell(p.fnHz)});
+            io.out << t.text();
+        }
+        if (opt.has("--curves")) {
+            io.out << "\ncurves (q, U, F, K of the total):\n";
+            Table t({"q", "U", "F", "K"});
+            const Curve& c = curves.total;
+            for (std::size_t i = 0; i < c.q.size(); i += std::max<std::size_t>(1, c.q.size() / 50))
+                t.add({cell(c.q[i]), cell(c.U[i]), cell(c.F[i]), cell(c.K[i])});
+            io.out << t.text();
+        }
+    }
+    if (!st.operatingPoint) {
+        io.err << "isolab analyze: " << opt.file() << ": no stable operating point: " << reason
+               << "\n";
+        return AnalysisFailed;
+    }
+    return Ok;
+}
+
+} // namespace isolab::cli

@@ -1,0 +1,17 @@
+#pragma once
+// The sub-commands of SPEC §3, one source file each (AnalyzeCommand.cpp, …). Cli.cpp lists
+// them in its table; a new command = one new file + one line there.
+#include "cli/Cli.h"
+
+namespace isolab::cli {
+
+int runAnalyze(const QStringList& args, Io& io);
+int runFrf(const QStringList& args, Io& io);
+int runFree(const QStringList& args, Io& io);
+int runSweep(const QStringList& args, Io& io);
+int runSolve(const QStringList& args, Io& io);
+int runLoadSensitivity(const QStringList& args, Io& io);
+int runValidate(const QStringList& args, Io& io);
+int runExamples(const QStringList& args, Io& io);
+
+} // namespace isolab::cli

@@ -1,0 +1,80 @@
+// isolab free FILE [--initial Q0] [--duration S] [--json | --csv OUT]: free response.
+#include "cli/CliSupport.h"
+#include "cli/Commands.h"
+
+#include "analysis/Dynamics.hpp"
+#include "model/Model.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace isolab::cli {
+
+int runFree(const QStringList& args, Io& io) {
+    const Options opt(
+        "free", args,
+        {{"--initial", "Q0",
+          "initial displacement from the operating point (default: a quarter of the well's "
+          "escape amplitude, at most a tenth of the range)"},
+         {"--duration", "S", "seconds to simulate (default: ten linear periods)"},
+         {"--samples", "N", "number of samples (default 2000)"},
+         {"--json", "", "print t, q, period and log decrement as JSON"},
+         {"--csv", "OUT", "write t, q, v to OUT (- for standard output)"}});
+    opt.exclusive({"--json", "--csv"});
+    const double duration = opt.number("--duration", 0);
+    if (duration < 0)
+        throw usageError("--duration: must not be negative");
+    const int samples = opt.integer("--samples", 2000);
+    if (samples < 2 || samples > 10000000)
+        throw usageError("--samples: must be between 2 and 10000000");
+    const ProjectDocument doc = loadProject(opt.file(), io);
+    const Model model = Model::build(doc.design);
+    const StaticResult st = analyzeStatics(model);
+    double initial = 0;
+    if (opt.has("--initial")) {
+        initial = opt.number("--initial", 0);
+    } else {
+        const auto& d = model.design();
+        initial = 0.1 * (d.range[1] - d.range[0]) / 2;
+        if (st.well && st.well->escapeAmplitude > 0)
+            initial = std::min(initial, 0.25 * st.well->escapeAmplitude);
+    }
+    const FreeResponse r = freeResponse(model, st, initial, duration, samples);
+    if (opt.has("--json")) {
+        QJsonObject o{{"status", QString::fromStdString(r.status)},
+                      {"initial", num(initial)},
+                      {"t", numArray(r.t)},
+                      {"q", numArray(r.q)},
+                      {"v", numArray(r.v)},
+                      {"period_s", num(r.periodS)},
+                      {"log_decrement", num(r.logDecrement)}};
+        if (!r.reason.empty())
+            o.insert("reason", QString::fromStdString(r.reason));
+        io.out << jsonText(o);
+    } else if (opt.has("--csv")) {
+        std::vector<std::vector<std::optional<double>>> rows;
+        for (std::size_t i = 0; i < r.t.size(); ++i)
+            rows.push_back({r.t[i], r.q[i], i < r.v.size() ? std::optional(r.v[i]) : std::nullopt});
+        writeCsv(opt.value("--csv"), {"t_s", "q", "v"}, rows, io);
+    } else {
+        io.out << "initial displacement: " << cell(initial) << "\n"
+               << "status: " << QString::fromStdString(r.status) << "\n"
+               << "period: " << cell(r.periodS) << " s";
+        if (r.periodS && *r.periodS > 0)
+            io.out << " (" << cell(1.0 / *r.periodS, 4) << " Hz)";
+        io.out << "\nlog decrement: " << cell(r.logDecrement) << "\n\n";
+        Table t({"t_s", "q", "v"});
+        const std::size_t stride = std::max<std::size_t>(1, r.t.size() / 40);
+        for (std::size_t i = 0; i < r.t.size(); i += stride)
+            t.add({cell(r.t[i]), cell(r.q[i]), i < r.v.size() ? cell(r.v[i]) : "—"});
+        io.out << t.text();
+    }
+    if (r.status != "ok") {
+        io.err << "isolab free: " << opt.file() << ": " << QString::fromStdString(r.status)
+               << (r.reason.empty() ? QString() : ": " + QString::fromStdString(r.reason)) << "\n";
+        return AnalysisFailed;
+    }
+    return Ok;
+}
+
+} // namespace isolab::cli

@@ -1,0 +1,142 @@
+// isolab frf FILE [--method linear|time|hb] [--direction up|down|both] [--frequencies …]
+//                 [--json | --csv OUT]: base-excitation transmissibility (SPEC §1.2 frf).
+#include "cli/CliSupport.h"
+#include "cli/Commands.h"
+
+#include "analysis/Dynamics.hpp"
+#include "model/Model.hpp"
+
+#include <map>
+
+namespace isolab::cli {
+namespace {
+
+QJsonObject branchJson(const FrfBranch& b) {
+    return {{"frequency_hz", numArray(b.frequencyHz)},
+            {"transmissibility", numArray(b.transmissibility)}};
+}
+
+} // namespace
+
+int runFrf(const QStringList& args, Io& io) {
+    const Options opt(
+        "frf", args,
+        {{"--method", "linear|time|hb",
+          "linear: closed form at the operating point (default); time: stepped sine; hb: "
+          "harmonic balance"},
+         {"--direction", "up|down|both", "sweep direction of the time method (default both)"},
+         {"--frequencies", "F1,F2,...", "frequencies in Hz (default: the design's excitation grid)"},
+         {"--amplitude", "Y", "base amplitude (default: excitation.amplitude of the design)"},
+         {"--json", "", "print the result as JSON"},
+         {"--csv", "OUT", "write frequency and transmissibility to OUT (- for standard output)"}});
+    opt.exclusive({"--json", "--csv"});
+    FrfOptions fo;
+    const QString method = opt.value("--method", "linear");
+    if (method == "linear")
+        fo.method = FrfMethod::Linear;
+    else if (method == "time")
+        fo.method = FrfMethod::Time;
+    else if (method == "hb")
+        fo.method = FrfMethod::HarmonicBalance;
+    else
+        throw usageError("--method: expected linear, time or hb, got \"" + method + "\"");
+    const QString dir = opt.value("--direction", "both");
+    if (dir == "up")
+        fo.direction = SweepDirection::Up;
+    else if (dir == "down")
+        fo.direction = SweepDirection::Down;
+    else if (dir == "both")
+        fo.direction = SweepDirection::Both;
+    else
+        throw usageError("--direction: expected up, down or both, got \"" + dir + "\"");
+    fo.frequenciesHz = opt.numberList("--frequencies");
+    for (double f : fo.frequenciesHz)
+        if (!(f > 0))
+            throw usageError("--frequencies: every frequency must be positive");
+    fo.amplitude = opt.number("--amplitude", 0);
+    if (fo.amplitude < 0)
+        throw usageError("--amplitude: must be positive");
+
+    const ProjectDocument doc = loadProject(opt.file(), io);
+    const Model model = Model::build(doc.design);
+    const StaticResult st = analyzeStatics(model);
+    const FrfResult r = computeFrf(model, st, fo);
+    const bool ok = r.status == "ok";
+    const bool twoBranches = r.hasUp && r.hasDown;
+    const FrfSummary& s = r.summary;
+
+    if (opt.has("--json")) {
+        QJsonObject o;
+        o.insert("status", QString::fromStdString(r.status));
+        if (!r.reason.empty())
+            o.insert("reason", QString::fromStdString(r.reason));
+        o.insert("method", toString(r.method));
+        if (fo.method == FrfMethod::Time) {
+            if (r.hasUp)
+                o.insert("up", branchJson(r.up));
+            if (r.hasDown)
+                o.insert("down", branchJson(r.down));
+        } else {
+            const FrfBranch& b = r.hasUp ? r.up : r.down;
+            o.insert("frequency_hz", numArray(b.frequencyHz));
+            o.insert("transmissibility", numArray(b.transmissibility));
+        }
+        o.insert("peak_frequency_hz", num(s.peakFrequencyHz));
+        o.insert("peak_transmissibility", num(s.peakTransmissibility));
+        o.insert("isolation_onset_hz", num(s.isolationOnsetHz));
+        o.insert("jump_up_hz", num(s.jumpUpHz));
+        o.insert("jump_down_hz", num(s.jumpDownHz));
+        io.out << jsonText(o);
+    } else {
+        // Rows by frequency; a time sweep up and down shares the grid.
+        std::map<double, std::pair<std::optional<double>, std::optional<double>>> rows;
+        if (r.hasUp)
+            for (std::size_t i = 0; i < r.up.frequencyHz.size(); ++i)
+                rows[r.up.frequencyHz[i]].first = r.up.transmissibility[i];
+        if (r.hasDown)
+            for (std::size_t i = 0; i < r.down.frequencyHz.size(); ++i)
+                rows[r.down.frequencyHz[i]].second = r.down.transmissibility[i];
+        const bool onlyDown = !r.hasUp && r.hasDown;
+        if (opt.has("--csv")) {
+            std::vector<std::vector<std::optional<double>>> out;
+            for (const auto& [f, t] : rows) {
+                if (twoBranches)
+                    out.push_back({f, t.first, t.second});
+                else
+                    out.push_back({f, onlyDown ? t.second : t.first});
+            }
+            writeCsv(opt.value("--csv"),
+                     twoBranches ? QStringList{"frequency_hz", "transmissibility_up",
+                                               "transmissibility_down"}
+                                 : QStringList{"frequency_hz", "transmissibility"},
+                     out, io);
+        } else {
+            io.out << "method: " << toString(r.method) << ", status: "
+                   << QString::fromStdString(r.status)
+                   << (r.reason.empty() ? QString() : " (" + QString::fromStdString(r.reason) + ")")
+                   << "\n";
+            io.out << "peak: T = " << cell(s.peakTransmissibility) << " at "
+                   << cell(s.peakFrequencyHz) << " Hz\n"
+                   << "isolation from: " << cell(s.isolationOnsetHz) << " Hz\n"
+                   << "jump up: " << cell(s.jumpUpHz) << " Hz, jump down: " << cell(s.jumpDownHz)
+                   << " Hz\n\n";
+            Table t(twoBranches ? QStringList{"frequency_hz", "T_up", "T_down"}
+                                : QStringList{"frequency_hz", "transmissibility"});
+            for (const auto& [f, v] : rows) {
+                if (twoBranches)
+                    t.add({cell(f), cell(v.first), cell(v.second)});
+                else
+                    t.add({cell(f), cell(onlyDown ? v.second : v.first)});
+            }
+            io.out << t.text();
+        }
+    }
+    if (!ok) {
+        io.err << "isolab frf: " << opt.file() << ": " << QString::fromStdString(r.status)
+               << (r.reason.empty() ? QString() : ": " + QString::fromStdString(r.reason)) << "\n";
+        return AnalysisFailed;
+    }
+    return Ok;
+}
+
+} // namespace isolab::cli
