@@ -23,6 +23,9 @@ void applyStyle(QCustomPlot* plot) {
     plot->legend->setFont(f);
     plot->legend->setBrush(QColor(255, 255, 255, 220));
     plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    // Polylines in one call: several times faster for the 600-point curves redrawn on every
+    // mouse move of a drag.
+    plot->setPlottingHint(QCP::phFastPolylines, true);
 }
 
 } // namespace isolab::plot

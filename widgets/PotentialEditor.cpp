@@ -322,6 +322,8 @@ void PotentialEditor::onPress(QMouseEvent* e) {
     if (best < 0)
         return;
     m_drag = best;
+    // Like QCustomPlot's own range drag: no antialiasing while the curves move.
+    m_plot->setNotAntialiasedElements(QCP::aeAll);
     m_dragStart = e->position();
     m_dragStartSpec = m_handles[best];
     // Dragging the handle away from zero deepens the added potential: more of the parameter.
@@ -360,6 +362,7 @@ void PotentialEditor::onMove(QMouseEvent* e) {
 void PotentialEditor::onRelease(QMouseEvent* e) {
     const auto changes = changesFor(e->position(), e->modifiers());
     m_drag = -1;
+    m_plot->setNotAntialiasedElements(QCP::aeNone);
     m_plot->setCursor(Qt::OpenHandCursor);
     if (changes.isEmpty())
         emit dragCancelled();
@@ -369,6 +372,7 @@ void PotentialEditor::onRelease(QMouseEvent* e) {
 
 void PotentialEditor::cancelDrag() {
     m_drag = -1;
+    m_plot->setNotAntialiasedElements(QCP::aeNone);
     m_plot->setCursor(Qt::CrossCursor);
     emit dragCancelled();
 }

@@ -226,6 +226,7 @@ Model Model::build(const Design& design) {
                    std::abs(trial.eval(Group::Added, q0).F) + d.payload.mass * d.gravity + 1e-30;
         };
         double v0 = spec->defaultValue != 0 ? spec->defaultValue : 1.0;
+        std::optional<DesignError> firstError;
         double value = std::numeric_limits<double>::quiet_NaN();
         // Secant first: exact in one step for the parameters that enter linearly (preload,
         // pressure); a bracketed root for the others (Euler precompression).
@@ -245,7 +246,8 @@ Model Model::build(const Design& design) {
                     break;
                 }
             }
-        } catch (const DesignError&) {
+        } catch (const DesignError& e) {
+            firstError = e;
         }
         if (!std::isfinite(value) && spec->bound != Bound::Any) {
             // Geometric bracket search over many decades, then TOMS 748.
@@ -256,7 +258,9 @@ Model Model::build(const Design& design) {
                 double f;
                 try {
                     f = residual(v);
-                } catch (const DesignError&) {
+                } catch (const DesignError& e) {
+                    if (!firstError)
+                        firstError = e;
                     have = false;
                     continue;
                 }
@@ -276,6 +280,10 @@ Model Model::build(const Design& design) {
                 have = true;
             }
         }
+        // An element that cannot be built at all (a range reaching its singularity, a wrong
+        // coordinate) says so itself, rather than hiding behind "nothing balances".
+        if (!std::isfinite(value) && firstError && firstError->path() != r.path)
+            throw *firstError;
         if (!std::isfinite(value))
             throw DesignError(r.path, "no value of " + spec->label +
                                           " balances the load at the operating point");

@@ -1,5 +1,11 @@
 # isolab_bench: Google Benchmark target (not a ctest: no timed assertions in tests).
-file(GLOB ISOLAB_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB ISOLAB_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 add_executable(isolab_bench ${ISOLAB_BENCH_SOURCES})
 target_link_libraries(isolab_bench PRIVATE isolab_core benchmark::benchmark benchmark::benchmark_main
                       isolab_warnings)
+
+# isolab_gui_bench: from a synthetic mouse move on a drag handle to every cheap view replotted,
+# offscreen; prints median and 95th percentile (not a ctest).
+add_executable(isolab_gui_bench gui_bench_drag.cpp)
+set_target_properties(isolab_gui_bench PROPERTIES AUTOMOC ON)
+target_link_libraries(isolab_gui_bench PRIVATE isolab_app Qt6::Test isolab_warnings)
