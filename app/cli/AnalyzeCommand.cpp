@@ -21,7 +21,10 @@ QString hz(double f) { return std::isfinite(f) ? QString::number(f, 'f', 3) : QS
 QString statusOf(const StaticResult& s) {
     if (s.operatingPoint)
         return "ok";
-    return "no_stable_operating_point";
+    for (const auto& e : s.equilibria)
+        if (e.interval)
+            return "indifferent"; // F = 0 over an interval: infinite period
+    return "unstable";
 }
 
 } // namespace
