@@ -312,6 +312,56 @@ private slots:
         }
     }
 
+    void everyKindOfElementRoundTrips() {
+        const QByteArray json = R"({
+  "format": "isolab", "version": 1, "title": "All kinds",
+  "payload": {"mass": 12.5, "coordinate": "translation", "orientation": "vertical"},
+  "damping": {"viscous": 3},
+  "original": [
+    {"type": "linear_spring", "name": "main", "stiffness": 2000, "preload": "balance"},
+    {"type": "expression", "name": "user", "center": 0.001, "energy": "0.5*k*q^2 + c*q^4",
+     "constants": {"k": 100, "c": 1e6}},
+    {"type": "polynomial", "enabled": false, "k1": 10, "k3": 5e5}
+  ],
+  "added": [
+    {"type": "series", "elements": [{"type": "linear_spring", "stiffness": 500, "preload": 0},
+                                    {"type": "polynomial", "k1": -200, "k3": 1e6}]},
+    {"type": "force_table", "points": [[-0.02, -2], [-0.01, -0.9], [0, 0], [0.01, 0.9], [0.02, 2]]},
+    {"type": "magnets", "moment_payload": 0.5, "moment_fixed": 0.5, "gap": 0.05, "arrangement": "repel"}
+  ],
+  "added_recenter": {"mode": "ratchet", "step": 0.002},
+  "operating_point": 0.0, "range": [-0.015, 0.015],
+  "excitation": {"amplitude": 0.001, "f_min": 0.5, "f_max": 50, "points": 64},
+  "view": {"tab": "potentials", "zoom": [1, 2]}
+})";
+        ProjectDocument a;
+        try {
+            a = ProjectFile::fromJson(json, "all.isolab");
+        } catch (const ProjectFileError& e) {
+            if (pendingElement(e.message()))
+                QSKIP(qPrintable(e.message()));
+            QFAIL(qPrintable(e.message()));
+        }
+        QVERIFY(a.warnings.isEmpty());
+        const Design& d = a.design;
+        QCOMPARE(d.original[1].expression, std::string("0.5*k*q^2 + c*q^4"));
+        QCOMPARE(d.original[1].constants.at("c"), 1e6);
+        QCOMPARE(d.original[1].center, 0.001);
+        QVERIFY(!d.original[2].enabled);
+        QCOMPARE(d.added[0].children.size(), std::size_t(2));
+        QCOMPARE(d.added[0].children[1].number("k1"), -200.0);
+        QCOMPARE(d.added[1].points.size(), std::size_t(5));
+        QCOMPARE(d.added[2].choice("arrangement"), std::string("repel"));
+        QCOMPARE(d.recenter.mode, RecenterMode::Ratchet);
+        QCOMPARE(d.recenter.step, 0.002);
+        QCOMPARE(d.excitation.points, 64);
+        const QByteArray out = ProjectFile::toJson(a);
+        const ProjectDocument b = ProjectFile::fromJson(out, "again");
+        QVERIFY(b.design == a.design);
+        QCOMPARE(b.view, a.view);
+        QCOMPARE(ProjectFile::toJson(b), out);
+    }
+
     void numbersRoundTripExactly() {
         ProjectDocument doc = ProjectFile::read("example:driver-seat");
         doc.design.added[0].numbers["stiffness"] = 0.1 + 0.2;
