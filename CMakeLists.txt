@@ -28,6 +28,16 @@ find_package(QCustomPlotQt6 REQUIRED)
 
 set(ISOLAB_VERSION ${PROJECT_VERSION})
 
+# --- Reliability (issue 10): ISOLAB_SANITIZE / ISOLAB_FUZZ options -------------------------
+include(installer/cmake/Reliability.cmake)
+if(ISOLAB_FUZZ) # a fuzz build has only core, the resources and the fuzz targets
+  add_subdirectory(core)
+  add_subdirectory(resources)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+# --- end reliability -----------------------------------------------------------------------
+
 add_subdirectory(core)
 add_subdirectory(widgets)
 add_subdirectory(resources)

@@ -2,6 +2,12 @@
 # The README's two commands:
 #   installer/dev.sh run  [FILE]  install what is missing, build, start the GUI (default example)
 #   installer/dev.sh test         install what is missing, build, run the whole test suite
+# Reliability (issue 10):
+#   installer/dev.sh sanitize     build build-asan/ with ASan + UBSan (-DISOLAB_SANITIZE=ON) and
+#                                 run the whole suite under it
+#   installer/dev.sh fuzz [SECS]  build build-fuzz/ with clang + libFuzzer and fuzz the project
+#                                 file loader for SECS seconds (default 60); crashes are written
+#                                 to build-fuzz/artifacts/ and make the command fail
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/.." && pwd)"
@@ -27,8 +33,35 @@ case "$cmd" in
     cd "$build"
     QT_QPA_PLATFORM=offscreen ctest --output-on-failure --parallel "$(nproc)" "$@"
     ;;
+  sanitize)
+    bash "$here/setup.sh"
+    asan="${ISOLAB_ASAN_BUILD_DIR:-$root/build-asan}"
+    cmake -S "$root" -B "$asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DISOLAB_WERROR=ON \
+      -DISOLAB_SANITIZE=ON -DISOLAB_BUILD_BENCH=OFF
+    cmake --build "$asan" --parallel "$(nproc)"
+    cd "$asan"
+    # installer_package (cpack of this tree) says nothing about memory safety: not run here.
+    ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0}" \
+    LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$here/cmake/lsan.supp:print_suppressions=0}" \
+    UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}" \
+    QT_QPA_PLATFORM=offscreen ctest --output-on-failure --parallel "$(nproc)" -E '^installer_package$' "$@"
+    ;;
+  fuzz)
+    secs="${1:-60}"
+    bash "$here/setup.sh" fuzz
+    fuzzb="${ISOLAB_FUZZ_BUILD_DIR:-$root/build-fuzz}"
+    CC=clang CXX=clang++ cmake -S "$root" -B "$fuzzb" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DISOLAB_FUZZ=ON -DISOLAB_BUILD_TESTS=OFF -DISOLAB_BUILD_BENCH=OFF
+    cmake --build "$fuzzb" --parallel "$(nproc)"
+    mkdir -p "$fuzzb/corpus" "$fuzzb/artifacts"
+    # Seeds: the bundled examples and every test file; new inputs go to $fuzzb/corpus.
+    "$fuzzb/tests/fuzz/isolab_fuzz_projectfile" -max_total_time="$secs" -timeout=10 \
+      -rss_limit_mb=2048 -max_len=65536 -dict="$root/tests/fuzz/isolab.dict" \
+      -artifact_prefix="$fuzzb/artifacts/" -print_final_stats=1 \
+      "$fuzzb/corpus" "$root/resources/examples" "$root/tests/data" "$root/tests/data/malformed"
+    ;;
   *)
-    echo "usage: installer/dev.sh run [FILE] | test" >&2
+    echo "usage: installer/dev.sh run [FILE] | test | sanitize | fuzz [SECONDS]" >&2
     exit 2
     ;;
 esac

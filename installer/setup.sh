@@ -20,6 +20,10 @@ PACKAGES=(
   # packaging (cpack DEB: dpkg-shlibdeps) and checking the desktop files; rendering the icon PNGs
   dpkg-dev desktop-file-utils appstream shared-mime-info librsvg2-bin
 )
+# `setup.sh fuzz` (installer/dev.sh fuzz): clang and its libFuzzer/ASan/UBSan runtime too.
+if [ "${1:-}" = "fuzz" ]; then
+  PACKAGES+=(clang libclang-rt-14-dev)
+fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do
