@@ -7,6 +7,7 @@
 #include <QApplication>
 #include <QCoreApplication>
 #include <QDir>
+#include <QFileInfo>
 #include <QMessageBox>
 #include <QTimer>
 
@@ -35,6 +36,13 @@ int main(int argc, char** argv) {
             screenshot = args[++i];
         else if (!args[i].startsWith(QLatin1String("--")))
             file = args[i];
+    }
+    // A bare word that is neither a file nor an example is a mistyped sub-command, not a design
+    // to open in a window.
+    if (!file.isEmpty() && !file.startsWith(QLatin1String("example:")) && !QFileInfo::exists(file) &&
+        !file.contains('.') && !file.contains('/')) {
+        QTextStream(stderr) << "isolab: unknown command \"" << file << "\" (see isolab --help)\n";
+        return 2;
     }
     QApplication app(argc, argv);
     QApplication::setApplicationName("Isolab");

@@ -27,6 +27,12 @@ private slots:
                               "report", "validate", "examples"})
             QVERIFY2(out.contains(QString("isolab ") + c), c);
     }
+    void mistypedCommandIsBadUsage() {
+        // Not a file, not an example, not a sub-command: exit 2 with a message, no window.
+        std::unique_ptr<QProcess> p(run({"analyse"}));
+        QCOMPARE(p->exitCode(), 2);
+        QVERIFY(QString::fromUtf8(p->readAllStandardError()).contains("unknown command"));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestCliBasic)
