@@ -4,11 +4,16 @@
 #include "Autosave.h"
 #include "CurveViews.h"
 #include "Handles.h"
+#include "PlotExport.h"
 #include "PotentialEditor.h"
 #include "Project.h"
 #include "ProjectFile.h"
 #include "ResultsPanel.h"
+#include "FreeResponseView.h"
+#include "SweepView.h"
+#include "TransmissibilityView.h"
 #include "Units.h"
+#include "docks/AnalysisDocks.h"
 #include "docks/DesignTreeDock.h"
 #include "docks/ParameterDock.h"
 
@@ -24,6 +29,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
+#include <qcustomplot.h>
 #include <QUndoStack>
 
 namespace isolab {
@@ -94,6 +100,11 @@ void MainWindow::buildDocks() {
     m_fnView = new FnAmplitudeView(fnDock);
     fnDock->setWidget(m_fnView);
     addDockWidget(Qt::RightDockWidgetArea, fnDock);
+    // Transmissibility, free response and studies: tabs under the potential editor.
+    m_analysis = new AnalysisDocks(this, m_project, m_runner, m_results);
+    PlotExport::installContextMenu(m_editor->plot(), QStringLiteral("potentials"));
+    PlotExport::installContextMenu(m_forceView->plot(), QStringLiteral("force-stiffness"));
+    PlotExport::installContextMenu(m_fnView->plot(), QStringLiteral("fn-vs-amplitude"));
     resizeDocks({m_tree, m_params}, {260, 520}, Qt::Vertical);
     resizeDocks({m_tree, resultsDock}, {330, 360}, Qt::Horizontal);
 }
@@ -120,6 +131,8 @@ void MainWindow::buildActions() {
     file->addAction(tr("&Save"), this, &MainWindow::save)->setShortcut(QKeySequence::Save);
     file->addAction(tr("Save &As…"), this, &MainWindow::saveAs)->setShortcut(QKeySequence::SaveAs);
     file->addAction(tr("Re&vert"), this, &MainWindow::revert);
+    file->addSeparator();
+    buildExportMenus(file);
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
@@ -163,6 +176,32 @@ void MainWindow::buildActions() {
 
     m_statusFn = new QLabel(this);
     statusBar()->addPermanentWidget(m_statusFn);
+}
+
+void MainWindow::buildExportMenus(QMenu* file) {
+    struct Entry {
+        QString title, base;
+        QCustomPlot* plot;
+    };
+    const QList<Entry> plots = {
+        {tr("Potentials"), QStringLiteral("potentials"), m_editor->plot()},
+        {tr("Force && stiffness"), QStringLiteral("force-stiffness"), m_forceView->plot()},
+        {tr("fn vs amplitude"), QStringLiteral("fn-vs-amplitude"), m_fnView->plot()},
+        {tr("Transmissibility"), QStringLiteral("transmissibility"),
+         m_analysis->transmissibilityView()->plot()},
+        {tr("Free response"), QStringLiteral("free-response"), m_analysis->freeResponseView()->plot()},
+        {tr("Studies"), QStringLiteral("sweep"), m_analysis->sweepView()->plot()},
+    };
+    QMenu* pictures = file->addMenu(tr("E&xport plot"));
+    QMenu* dataMenu = file->addMenu(tr("Export &data"));
+    for (const Entry& e : plots) {
+        QCustomPlot* p = e.plot;
+        const QString base = e.base;
+        pictures->addAction(e.title + QStringLiteral("…"), this,
+                            [this, p, base] { PlotExport::exportPlotDialog(p, this, base); });
+        dataMenu->addAction(e.title + QStringLiteral("…"), this,
+                        [this, p, base] { PlotExport::exportDataDialog(p, this, base); });
+    }
 }
 
 void MainWindow::onCheapResults(const std::shared_ptr<const CheapResults>& r) {

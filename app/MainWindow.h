@@ -18,6 +18,7 @@ class ForceStiffnessView;
 class FnAmplitudeView;
 class DesignTreeDock;
 class ParameterDock;
+class AnalysisDocks;
 struct CheapResults;
 
 class MainWindow : public QMainWindow {
@@ -36,6 +37,7 @@ public:
     FnAmplitudeView* fnAmplitudeView() const { return m_fnView; }
     AnalysisRunner* runner() const { return m_runner; }
     Autosave* autosave() const { return m_autosave; }
+    AnalysisDocks* analysisDocks() const { return m_analysis; }
 
     /// Opens a file or "example:NAME"; shows an error box (or returns false quietly in tests).
     bool openFile(const QString& pathOrExample, bool quiet = false);
@@ -61,6 +63,7 @@ private:
     void newEmpty();
     void addRecent(const QString& path);
     void rebuildRecentMenu();
+    void buildExportMenus(QMenu* file);
 
     Project* m_project;
     AnalysisRunner* m_runner;
@@ -71,6 +74,7 @@ private:
     FnAmplitudeView* m_fnView;
     DesignTreeDock* m_tree;
     ParameterDock* m_params;
+    AnalysisDocks* m_analysis = nullptr;
     QMenu* m_recentMenu = nullptr;
     QMenu* m_viewMenu = nullptr;
     QLabel* m_statusFn = nullptr;

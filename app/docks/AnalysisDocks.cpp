@@ -1,0 +1,311 @@
+#include "AnalysisDocks.h"
+
+#include "AnalysisRunner.h"
+#include "ExpensiveRunner.h"
+#include "FreeResponseView.h"
+#include "Project.h"
+#include "ResultsPanel.h"
+#include "SweepView.h"
+#include "TransmissibilityView.h"
+#include "model/Model.hpp"
+
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QLabel>
+#include <QMainWindow>
+#include <QProgressBar>
+#include <QStatusBar>
+
+#include <cmath>
+
+namespace isolab {
+
+namespace {
+QString hz(double f) { return QStringLiteral("%1 Hz").arg(f, 0, 'g', 4); }
+QString num(double v) { return QString::number(v, 'g', 3); }
+
+std::optional<double> tAt(const FrfBranch& b, double f) {
+    for (std::size_t i = 0; i + 1 < b.frequencyHz.size() && i + 1 < b.transmissibility.size(); ++i) {
+        const double a = b.frequencyHz[i], c = b.frequencyHz[i + 1];
+        if (f < std::min(a, c) || f > std::max(a, c) || !(b.transmissibility[i] > 0) ||
+            !(b.transmissibility[i + 1] > 0))
+            continue;
+        const double s = c != a ? std::log(f / a) / std::log(c / a) : 0;
+        return std::exp(std::log(b.transmissibility[i]) +
+                        s * std::log(b.transmissibility[i + 1] / b.transmissibility[i]));
+    }
+    return std::nullopt;
+}
+} // namespace
+
+AnalysisDocks::AnalysisDocks(QMainWindow* window, Project* project, AnalysisRunner* cheap,
+                             ResultsPanel* results)
+    : QObject(window), m_window(window), m_project(project), m_results(results) {
+    m_runner = new ExpensiveRunner(project, this);
+
+    auto dock = [this](const QString& title, const char* name, QWidget* view) {
+        auto* d = new QDockWidget(title, m_window);
+        d->setObjectName(QString::fromLatin1(name));
+        view->setParent(d);
+        d->setWidget(view);
+        m_window->addDockWidget(Qt::BottomDockWidgetArea, d);
+        m_docks << d;
+        return d;
+    };
+    m_trans = new TransmissibilityView;
+    m_free = new FreeResponseView;
+    m_sweep = new SweepView;
+    QDockWidget* t = dock(tr("Transmissibility"), "TransmissibilityDock", m_trans);
+    QDockWidget* f = dock(tr("Free response"), "FreeResponseDock", m_free);
+    QDockWidget* s = dock(tr("Studies"), "StudiesDock", m_sweep);
+    // The side columns keep the corners: the bottom tabs sit under the potential editor only.
+    m_window->setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+    m_window->setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+    m_window->tabifyDockWidget(t, f);
+    m_window->tabifyDockWidget(f, s);
+    t->raise();
+    m_window->resizeDocks({t}, {330}, Qt::Vertical);
+
+    m_statusLabel = new QLabel(m_window);
+    m_statusProgress = new QProgressBar(m_window);
+    m_statusProgress->setRange(0, 1000);
+    m_statusProgress->setMaximumWidth(120);
+    m_statusProgress->setMaximumHeight(14);
+    m_statusProgress->setTextVisible(false);
+    m_statusProgress->setVisible(false);
+    m_window->statusBar()->addPermanentWidget(m_statusLabel);
+    m_window->statusBar()->addPermanentWidget(m_statusProgress);
+
+    connect(cheap, &AnalysisRunner::cheapReady, this, &AnalysisDocks::onCheap);
+
+    // Transmissibility: excitation edits are undo steps.
+    connect(m_trans, &TransmissibilityView::excitationEdited, this,
+            [this](const QString& path, double v) {
+                QString error;
+                if (!m_project->setParameter(path, v, &error)) {
+                    m_window->statusBar()->showMessage(tr("Refused: %1").arg(error), 8000);
+                    m_trans->setExcitation(m_project->design().excitation,
+                                           m_project->design().payload.coordinate);
+                }
+            });
+    connect(m_trans, &TransmissibilityView::pointsEdited, this, [this](int n) {
+        Design d = m_project->committedDesign();
+        if (d.excitation.points == n)
+            return;
+        d.excitation.points = n;
+        m_project->editDesign(d, tr("Frequency points %1").arg(n));
+    });
+    connect(m_trans, &TransmissibilityView::evaluationFrequencyChanged, this, [this] { updateRows(); });
+    connect(m_trans, &TransmissibilityView::timeDomainToggled, m_runner,
+            &ExpensiveRunner::setTimeDomainEnabled);
+    connect(m_trans, &TransmissibilityView::cancelRequested, m_runner, &ExpensiveRunner::cancel);
+    connect(m_trans, &TransmissibilityView::restartRequested, m_runner, &ExpensiveRunner::startNow);
+
+    connect(m_runner, &ExpensiveRunner::timeInvalidated, this, [this](const QString& why) {
+        m_time.reset();
+        m_trans->clearTime(why);
+        m_trans->setProgress(-1);
+        showStatus({}, -1);
+        updateRows();
+    });
+    connect(m_runner, &ExpensiveRunner::timeStarted, this, [this] {
+        m_trans->clearTime(tr("time domain: running…"));
+        m_trans->setProgress(0);
+        showStatus(tr("Time-domain FRF"), 0);
+    });
+    connect(m_runner, &ExpensiveRunner::timeProgress, this, [this](quint64 gen, double fraction) {
+        if (gen != m_runner->generation() || !m_runner->isRunning())
+            return;
+        m_trans->setProgress(fraction);
+        showStatus(tr("Time-domain FRF %1 %").arg(std::lround(fraction * 100)), fraction);
+    });
+    connect(m_runner, &ExpensiveRunner::timeFinished, this, &AnalysisDocks::onTime);
+
+    // Free response.
+    connect(m_free, &FreeResponseView::initialDisplacementChanged, this, [this] { updateFree(); });
+
+    // Studies.
+    connect(m_sweep, &SweepView::sweepRequested, m_runner, &ExpensiveRunner::runSweep);
+    connect(m_sweep, &SweepView::loadRequested, m_runner, &ExpensiveRunner::runLoadSensitivity);
+    connect(m_sweep, &SweepView::solveRequested, m_runner, &ExpensiveRunner::runSolve);
+    connect(m_sweep, &SweepView::cancelRequested, m_runner, &ExpensiveRunner::cancelStudy);
+    connect(m_runner, &ExpensiveRunner::studyProgress, m_sweep, &SweepView::setProgress);
+    connect(m_runner, &ExpensiveRunner::sweepFinished, m_sweep, &SweepView::setSweep);
+    connect(m_runner, &ExpensiveRunner::loadFinished, m_sweep, &SweepView::setLoad);
+    connect(m_runner, &ExpensiveRunner::solveFinished, this,
+            [this](const QString& path, const SolveResult& r) {
+                QString error;
+                if (r.ok && !m_project->setParameter(path, r.value, &error)) {
+                    SolveResult refused = r;
+                    refused.ok = false;
+                    refused.reason = tr("the solved value %1 was refused: %2")
+                                         .arg(r.value)
+                                         .arg(error)
+                                         .toStdString();
+                    m_sweep->setSolveResult(path, refused);
+                    return;
+                }
+                m_sweep->setSolveResult(path, r);
+            });
+}
+
+AnalysisDocks::~AnalysisDocks() = default;
+
+void AnalysisDocks::showStatus(const QString& text, double fraction) {
+    m_statusLabel->setText(text);
+    m_statusProgress->setVisible(fraction >= 0);
+    if (fraction >= 0)
+        m_statusProgress->setValue(static_cast<int>(std::lround(fraction * 1000)));
+}
+
+void AnalysisDocks::onCheap(const std::shared_ptr<const CheapResults>& r) {
+    m_cheap = r;
+    const Design& d = m_project->design();
+    m_trans->setExcitation(d.excitation, d.payload.coordinate);
+    m_linear.reset();
+    m_linearOriginal.reset();
+    m_hasAdded = r->model && r->model->hasAdded();
+    QString reason;
+    if (!r->model) {
+        reason = r->error;
+    } else {
+        FrfOptions o; // linear, the design's grid
+        try {
+            if (r->statics.operatingPoint)
+                m_linear = linearFrf(*r->model, r->statics, o);
+            else
+                reason = tr("combined: %1").arg(QString::fromStdString(r->statics.operatingPointReason));
+            if (r->model->hasAdded()) {
+                Design alone = d;
+                alone.added.clear();
+                const Model m = Model::build(alone);
+                const StaticResult st = analyzeStatics(m);
+                if (st.operatingPoint)
+                    m_linearOriginal = linearFrf(m, st, o);
+            } else {
+                m_linearOriginal = m_linear;
+            }
+        } catch (const std::exception& e) {
+            reason = QString::fromUtf8(e.what());
+        }
+    }
+    m_trans->setLinear(m_linearOriginal, m_linear, reason);
+    if (!m_project->isPreviewing())
+        m_sweep->setDesign(m_project->committedDesign());
+    // Free response: synchronous while it stays cheap; during a drag only when it is quick.
+    if (m_project->isPreviewing() && m_freeMs > 20) {
+        m_freeDeferred = true;
+    } else {
+        m_freeDeferred = false;
+        updateFree();
+    }
+    updateRows();
+}
+
+void AnalysisDocks::updateFree() {
+    if (!m_cheap || !m_cheap->model || !m_cheap->statics.operatingPoint) {
+        m_free->clear(m_cheap && !m_cheap->model ? m_cheap->error
+                                                 : tr("no stable operating point"));
+        return;
+    }
+    QElapsedTimer clock;
+    clock.start();
+    const Model& model = *m_cheap->model;
+    const StaticResult& st = m_cheap->statics;
+    const Design& d = model.design();
+    double initial = m_free->initialDisplacement();
+    if (!(initial > 0)) {
+        initial = 0.1 * (d.range[1] - d.range[0]) / 2;
+        if (st.well && st.well->escapeAmplitude > 0)
+            initial = std::min(initial, 0.25 * st.well->escapeAmplitude);
+        m_free->setUsedInitial(initial);
+    }
+    std::optional<FreeResponse> combined, original;
+    double qOriginal = 0;
+    QString reason;
+    try {
+        combined = freeResponse(model, st, initial);
+        // The same duration for both, so the periods compare on one time axis.
+        const double duration = combined->t.empty() ? 0 : combined->t.back();
+        if (model.hasAdded()) {
+            Design alone = d;
+            alone.added.clear();
+            const Model m = Model::build(alone);
+            const StaticResult so = analyzeStatics(m);
+            if (so.operatingPoint) {
+                original = freeResponse(m, so, initial, duration);
+                qOriginal = so.operatingPoint->q;
+            } else {
+                reason = tr("original alone: %1").arg(QString::fromStdString(so.operatingPointReason));
+            }
+        }
+    } catch (const std::exception& e) {
+        reason = QString::fromUtf8(e.what());
+    }
+    m_free->setData(original, qOriginal, combined, st.operatingPoint->q, d.payload.coordinate, reason);
+    m_freeMs = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
+}
+
+void AnalysisDocks::onTime(const std::shared_ptr<const TimeFrfRun>& run) {
+    m_time = run;
+    m_trans->setProgress(-1);
+    m_trans->setTime(run->frf);
+    showStatus(run->frf.status == "ok"
+                   ? tr("Time-domain FRF: %1 s").arg(run->seconds, 0, 'f', 1)
+                   : tr("Time-domain FRF: %1").arg(QString::fromStdString(run->frf.status)),
+               -1);
+    updateRows();
+}
+
+void AnalysisDocks::updateRows() {
+    if (!m_results)
+        return;
+    const QString none = QStringLiteral("—");
+    // Peak T: linear exact; the time-domain peak (up sweep, the resonant branch) when known.
+    QString peak = none;
+    if (m_linear && m_linear->summary.peakTransmissibility)
+        peak = tr("%1 at %2").arg(num(*m_linear->summary.peakTransmissibility),
+                                  hz(m_linear->summary.peakFrequencyHz.value_or(0)));
+    if (m_time && m_time->frf.summary.peakTransmissibility)
+        peak += tr("; time %1 at %2").arg(num(*m_time->frf.summary.peakTransmissibility),
+                                          hz(m_time->frf.summary.peakFrequencyHz.value_or(0)));
+    m_results->setExtraRow(QStringLiteral("peakT"), tr("Peak T"), peak);
+
+    QString jumps;
+    if (!m_runner->timeDomainEnabled())
+        jumps = tr("time domain off");
+    else if (!m_time)
+        jumps = m_runner->isBusy() ? tr("computing…") : none;
+    else if (m_time->frf.status != "ok")
+        jumps = QString::fromStdString(m_time->frf.reason.empty() ? m_time->frf.status
+                                                                  : m_time->frf.reason);
+    else if (!m_time->frf.summary.jumpDownHz && !m_time->frf.summary.jumpUpHz)
+        jumps = tr("none in range");
+    else
+        jumps = tr("down %1, up %2")
+                    .arg(m_time->frf.summary.jumpDownHz ? hz(*m_time->frf.summary.jumpDownHz) : none,
+                         m_time->frf.summary.jumpUpHz ? hz(*m_time->frf.summary.jumpUpHz) : none);
+    m_results->setExtraRow(QStringLiteral("jumps"), tr("Jump frequencies"), jumps);
+
+    QString onset = none;
+    if (m_linear && m_linear->summary.isolationOnsetHz)
+        onset = hz(*m_linear->summary.isolationOnsetHz);
+    if (m_linearOriginal && m_linearOriginal->summary.isolationOnsetHz && m_linear && m_hasAdded)
+        onset += tr(" (original alone %1)").arg(hz(*m_linearOriginal->summary.isolationOnsetHz));
+    m_results->setExtraRow(QStringLiteral("onset"), tr("Isolation onset"), onset);
+
+    const double f = m_trans->evaluationFrequency();
+    QString tx = none;
+    if (m_linear)
+        if (auto t = tAt(m_linear->up, f))
+            tx = tr("%1 at %2").arg(num(*t), hz(f));
+    if (m_time && m_time->frf.hasUp)
+        if (auto t = tAt(m_time->frf.up, f))
+            tx += tr(" (time %1)").arg(num(*t));
+    if (m_linearOriginal && m_linear && m_hasAdded)
+        if (auto t = tAt(m_linearOriginal->up, f))
+            tx += tr("; original alone %1").arg(num(*t));
+    m_results->setExtraRow(QStringLiteral("tExc"), tr("T at excitation f"), tx);
+}
+
+} // namespace isolab
