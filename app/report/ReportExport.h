@@ -1,0 +1,18 @@
+#pragma once
+// File → Export Report: asks for the PDF's name, computes on a worker thread behind a progress
+// dialog (cancellable), writes the PDF on the GUI thread and offers to open it.
+#include "model/Design.hpp"
+
+#include <QString>
+
+class QWidget;
+
+namespace isolab {
+
+/// `suggestedName`: the project's file name (".isolab" becomes ".pdf") or a title; `sourceName`
+/// is shown in the report's title block (empty: the suggested name). Returns the PDF written,
+/// or an empty string when cancelled or failed (the user has been told why).
+QString exportReportInteractive(QWidget* parent, const Design& design,
+                                const QString& suggestedName, const QString& sourceName = {});
+
+} // namespace isolab
