@@ -31,6 +31,8 @@ FreeResponseView::FreeResponseView(QWidget* parent) : QWidget(parent) {
     top->addWidget(m_initial);
     m_summary = new QLabel(this);
     m_summary->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_summary->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    m_summary->setWordWrap(true);
     top->addWidget(m_summary, 1);
     lay->addLayout(top);
 

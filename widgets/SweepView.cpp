@@ -46,7 +46,7 @@ SweepView::SweepView(QWidget* parent) : QWidget(parent) {
     pl->setContentsMargins(0, 0, 0, 0);
     m_param = new QComboBox(pw);
     m_param->setObjectName("parameter");
-    m_param->setMinimumContentsLength(18);
+    m_param->setMinimumContentsLength(14);
     m_param->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     m_from = new ValueSpinBox(pw);
     m_to = new ValueSpinBox(pw);
@@ -76,9 +76,6 @@ SweepView::SweepView(QWidget* parent) : QWidget(parent) {
     pl->addWidget(new QLabel(tr("steps"), pw));
     pl->addWidget(m_steps);
     pl->addWidget(m_withFrf);
-    pl->addSpacing(12);
-    pl->addWidget(m_target);
-    pl->addWidget(m_solve);
     m_stack->addWidget(pw);
 
     // Load sensitivity controls.
@@ -107,9 +104,17 @@ SweepView::SweepView(QWidget* parent) : QWidget(parent) {
     m_run = new QPushButton(tr("Run"), this);
     m_cancel = new QPushButton(tr("Cancel"), this);
     m_cancel->setEnabled(false);
-    top->addWidget(m_run);
-    top->addWidget(m_cancel);
     lay->addLayout(top);
+    // Second row: actions and the solve; keeps the dock narrow enough to sit under the editor.
+    auto* actions = new QHBoxLayout;
+    actions->addWidget(m_run);
+    actions->addWidget(m_cancel);
+    actions->addSpacing(12);
+    actions->addWidget(new QLabel(tr("target fn"), this));
+    actions->addWidget(m_target);
+    actions->addWidget(m_solve);
+    actions->addStretch(1);
+    lay->addLayout(actions);
 
     m_plot = new QCustomPlot(this);
     m_plot->setObjectName("sweep");
@@ -118,6 +123,7 @@ SweepView::SweepView(QWidget* parent) : QWidget(parent) {
     lay->addWidget(m_plot, 1);
     m_status = new QLabel(this);
     m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_status->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     lay->addWidget(m_status);
 
     m_plot->yAxis->setLabel(tr("fn (Hz)"));
@@ -149,7 +155,7 @@ SweepView::SweepView(QWidget* parent) : QWidget(parent) {
     m_current->point1->setTypeY(QCPItemPosition::ptAxisRectRatio);
     m_current->point2->setTypeY(QCPItemPosition::ptAxisRectRatio);
     m_current->setVisible(false);
-    m_plot->legend->setVisible(true);
+    m_plot->legend->setVisible(false); // shown with the first result: no empty box
     QFont lf = m_plot->legend->font();
     lf.setPointSizeF(8);
     m_plot->legend->setFont(lf);
@@ -291,6 +297,7 @@ void SweepView::setSweep(const SweepResult& r) {
     else
         m_peakT->removeFromLegend();
     m_plot->yAxis2->setVisible(!tx.isEmpty());
+    m_plot->legend->setVisible(true);
     m_plot->xAxis->setLabel(QString::fromStdString(r.param) + tr(" (SI)"));
     m_plot->yAxis->setLabel(tr("fn (Hz)"));
     m_plot->rescaleAxes();
@@ -335,6 +342,7 @@ void SweepView::setLoad(const LoadSensitivity& r) {
         g->addToLegend();
     m_fnRatchet->setName(tr("fn, ratchet (step %1 mm)").arg(r.ratchetStep * 1000, 0, 'g', 3));
     m_plot->yAxis2->setVisible(false);
+    m_plot->legend->setVisible(true);
     m_plot->xAxis->setLabel(tr("Payload mass (kg)"));
     m_plot->yAxis->setLabel(tr("fn (Hz)"));
     m_plot->rescaleAxes();

@@ -79,7 +79,7 @@ TransmissibilityView::TransmissibilityView(QWidget* parent) : QWidget(parent) {
     m_points->setToolTip(tr("Number of log-spaced frequencies (excitation.points)"));
     for (QAbstractSpinBox* b : std::initializer_list<QAbstractSpinBox*>{m_amplitude, m_fMin, m_fMax, m_points}) {
         b->setKeyboardTracking(false);
-        b->setMinimumWidth(72);
+        b->setMinimumWidth(60);
     }
     m_dbBox = new QCheckBox(tr("dB"), this);
     m_timeBox = new QCheckBox(tr("Time domain"), this);
@@ -106,9 +106,6 @@ TransmissibilityView::TransmissibilityView(QWidget* parent) : QWidget(parent) {
     controls->addWidget(m_points);
     controls->addWidget(m_dbBox);
     controls->addWidget(m_timeBox);
-    controls->addWidget(m_restart);
-    controls->addWidget(m_cancel);
-    controls->addWidget(m_progress);
     controls->addStretch(1);
     lay->addLayout(controls);
 
@@ -121,9 +118,11 @@ TransmissibilityView::TransmissibilityView(QWidget* parent) : QWidget(parent) {
     auto* bottom = new QHBoxLayout;
     m_readout = new QLabel(this);
     m_readout->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    m_readout->setMinimumWidth(200);
+    m_readout->setMinimumWidth(0);
+    m_readout->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     m_status = new QLabel(this);
     m_status->setStyleSheet(QStringLiteral("color: #555"));
+    m_status->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     m_evalFreq = new ValueSpinBox(this);
     m_evalFreq->setObjectName("evaluationFrequency");
     m_evalFreq->setRange(1e-4, 1e5);
@@ -131,8 +130,11 @@ TransmissibilityView::TransmissibilityView(QWidget* parent) : QWidget(parent) {
     m_evalFreq->setValue(5.0);
     m_evalFreq->setKeyboardTracking(false);
     m_evalFreq->setToolTip(tr("Excitation frequency at which the results panel reads T"));
-    bottom->addWidget(m_readout, 1);
-    bottom->addWidget(m_status);
+    bottom->addWidget(m_restart);
+    bottom->addWidget(m_cancel);
+    bottom->addWidget(m_progress);
+    bottom->addWidget(m_readout, 5);
+    bottom->addWidget(m_status, 2);
     bottom->addWidget(small(tr("T at"), this));
     bottom->addWidget(m_evalFreq);
     lay->addLayout(bottom);
@@ -188,12 +190,13 @@ TransmissibilityView::TransmissibilityView(QWidget* parent) : QWidget(parent) {
         t->setVisible(false);
         return t;
     };
-    m_jumpUpLine = makeLine(plot::addedColor(), Qt::DashLine);
-    m_jumpDownLine = makeLine(plot::stableColor(), Qt::DashLine);
+    // Jumps in one neutral red: which sweep shows which jump depends on hardening/softening.
+    m_jumpUpLine = makeLine(plot::unstableColor(), Qt::DashLine);
+    m_jumpDownLine = makeLine(plot::unstableColor(), Qt::DashLine);
     m_onsetLine = makeLine(QColor(90, 90, 90), Qt::DotLine);
     m_cursorLine = makeLine(QColor(160, 160, 160), Qt::SolidLine);
-    m_jumpUpText = makeText(plot::addedColor().darker(120));
-    m_jumpDownText = makeText(plot::stableColor().darker(130));
+    m_jumpUpText = makeText(plot::unstableColor());
+    m_jumpDownText = makeText(plot::unstableColor());
     m_onsetText = makeText(QColor(60, 60, 60));
 
     m_plot->legend->setVisible(true);
@@ -357,9 +360,9 @@ void TransmissibilityView::redraw() {
     const auto down = ts ? ts->jumpDownHz : std::nullopt;
     // Jump labels at different heights so both read when the hysteresis is narrow.
     placeMarker(m_jumpDownLine, m_jumpDownText, down,
-                tr("jump down %1 Hz").arg(down.value_or(0), 0, 'g', 4), 0.10);
-    placeMarker(m_jumpUpLine, m_jumpUpText, up, tr("jump up %1 Hz").arg(up.value_or(0), 0, 'g', 4),
-                0.22);
+                tr("jump down ↓ %1 Hz").arg(down.value_or(0), 0, 'g', 4), 0.04);
+    placeMarker(m_jumpUpLine, m_jumpUpText, up, tr("jump up ↑ %1 Hz").arg(up.value_or(0), 0, 'g', 4),
+                0.12);
     std::optional<double> onset;
     if (m_combinedData)
         onset = m_combinedData->summary.isolationOnsetHz;

@@ -21,7 +21,7 @@
 namespace isolab {
 
 namespace {
-QString hz(double f) { return QStringLiteral("%1 Hz").arg(f, 0, 'g', 4); }
+QString hz(double f) { return QStringLiteral("%1 Hz").arg(f, 0, 'g', 3); }
 QString num(double v) { return QString::number(v, 'g', 3); }
 
 std::optional<double> tAt(const FrfBranch& b, double f) {
@@ -262,14 +262,16 @@ void AnalysisDocks::updateRows() {
         return;
     const QString none = QStringLiteral("—");
     // Peak T: linear exact; the time-domain peak (up sweep, the resonant branch) when known.
-    QString peak = none;
+    // Short values: the panel does not wrap and a long row widens the whole right column.
+    QString peak = none, peakTime = none;
     if (m_linear && m_linear->summary.peakTransmissibility)
         peak = tr("%1 at %2").arg(num(*m_linear->summary.peakTransmissibility),
                                   hz(m_linear->summary.peakFrequencyHz.value_or(0)));
     if (m_time && m_time->frf.summary.peakTransmissibility)
-        peak += tr("; time %1 at %2").arg(num(*m_time->frf.summary.peakTransmissibility),
-                                          hz(m_time->frf.summary.peakFrequencyHz.value_or(0)));
-    m_results->setExtraRow(QStringLiteral("peakT"), tr("Peak T"), peak);
+        peakTime = tr("%1 at %2").arg(num(*m_time->frf.summary.peakTransmissibility),
+                                      hz(m_time->frf.summary.peakFrequencyHz.value_or(0)));
+    m_results->setExtraRow(QStringLiteral("peakT"), tr("Peak T (linear)"), peak);
+    m_results->setExtraRow(QStringLiteral("peakTtime"), tr("Peak T (time)"), peakTime);
 
     QString jumps;
     if (!m_runner->timeDomainEnabled())
@@ -282,7 +284,7 @@ void AnalysisDocks::updateRows() {
     else if (!m_time->frf.summary.jumpDownHz && !m_time->frf.summary.jumpUpHz)
         jumps = tr("none in range");
     else
-        jumps = tr("down %1, up %2")
+        jumps = tr("↓ %1, ↑ %2")
                     .arg(m_time->frf.summary.jumpDownHz ? hz(*m_time->frf.summary.jumpDownHz) : none,
                          m_time->frf.summary.jumpUpHz ? hz(*m_time->frf.summary.jumpUpHz) : none);
     m_results->setExtraRow(QStringLiteral("jumps"), tr("Jump frequencies"), jumps);
@@ -291,7 +293,7 @@ void AnalysisDocks::updateRows() {
     if (m_linear && m_linear->summary.isolationOnsetHz)
         onset = hz(*m_linear->summary.isolationOnsetHz);
     if (m_linearOriginal && m_linearOriginal->summary.isolationOnsetHz && m_linear && m_hasAdded)
-        onset += tr(" (original alone %1)").arg(hz(*m_linearOriginal->summary.isolationOnsetHz));
+        onset += tr(" (alone %1)").arg(hz(*m_linearOriginal->summary.isolationOnsetHz));
     m_results->setExtraRow(QStringLiteral("onset"), tr("Isolation onset"), onset);
 
     const double f = m_trans->evaluationFrequency();
@@ -299,13 +301,10 @@ void AnalysisDocks::updateRows() {
     if (m_linear)
         if (auto t = tAt(m_linear->up, f))
             tx = tr("%1 at %2").arg(num(*t), hz(f));
-    if (m_time && m_time->frf.hasUp)
-        if (auto t = tAt(m_time->frf.up, f))
-            tx += tr(" (time %1)").arg(num(*t));
     if (m_linearOriginal && m_linear && m_hasAdded)
         if (auto t = tAt(m_linearOriginal->up, f))
-            tx += tr("; original alone %1").arg(num(*t));
-    m_results->setExtraRow(QStringLiteral("tExc"), tr("T at excitation f"), tx);
+            tx += tr(" (alone %1)").arg(num(*t));
+    m_results->setExtraRow(QStringLiteral("tExc"), tr("T at excitation"), tx);
 }
 
 } // namespace isolab
