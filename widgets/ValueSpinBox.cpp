@@ -1,0 +1,50 @@
+#include "ValueSpinBox.h"
+
+#include <QLineEdit>
+
+#include <cmath>
+
+namespace isolab {
+
+ValueSpinBox::ValueSpinBox(QWidget* parent) : QDoubleSpinBox(parent) {
+    // Enough decimals that the stored value is never rounded by the spin box itself.
+    setDecimals(12);
+}
+
+QString ValueSpinBox::textFromValue(double value) const {
+    if (value == 0.0)
+        return QStringLiteral("0");
+    return QString::number(value, 'g', m_digits);
+}
+
+double ValueSpinBox::valueFromText(const QString& text) const {
+    QString t = text;
+    if (!suffix().isEmpty() && t.endsWith(suffix()))
+        t.chop(suffix().size());
+    bool ok = false;
+    const double v = t.trimmed().toDouble(&ok);
+    return ok ? v : value();
+}
+
+QValidator::State ValueSpinBox::validate(QString& text, int&) const {
+    QString t = text;
+    if (!suffix().isEmpty() && t.endsWith(suffix()))
+        t.chop(suffix().size());
+    t = t.trimmed();
+    if (t.isEmpty() || t == "-" || t == "+" || t.endsWith('e') || t.endsWith('E') ||
+        t.endsWith("e-") || t.endsWith("E-") || t.endsWith('.'))
+        return QValidator::Intermediate;
+    bool ok = false;
+    t.toDouble(&ok);
+    return ok ? QValidator::Acceptable : QValidator::Invalid;
+}
+
+void ValueSpinBox::stepBy(int steps) {
+    // One step is about 1 % of the value's order of magnitude.
+    const double v = value();
+    const double mag = v == 0.0 ? 1.0 : std::pow(10.0, std::floor(std::log10(std::abs(v))));
+    setValue(v + steps * mag * 0.01);
+    emit editingFinished();
+}
+
+} // namespace isolab
