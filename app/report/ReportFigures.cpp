@@ -1,8 +1,10 @@
 #include "report/ReportFigures.h"
 
 #include "CurveViews.h"
+#include "FreeResponseView.h"
 #include "PlotStyle.h"
 #include "PotentialEditor.h"
+#include "TransmissibilityView.h"
 #include "Units.h"
 
 #include <qcustomplot.h>
@@ -14,21 +16,25 @@
 namespace isolab::report {
 namespace {
 
-QVector<double> scaled(const std::vector<double>& v, double f, double offset = 0.0) {
-    QVector<double> out;
-    out.reserve(static_cast<qsizetype>(v.size()));
-    for (double x : v)
-        out.push_back((x - offset) * f);
-    return out;
-}
-
 /// Report look on top of the GUI style: no interactions, legend without empty entries.
 void finish(QCustomPlot* p) {
     p->setInteractions(QCP::Interactions());
     for (int i = 0; i < p->graphCount(); ++i)
         if (p->graph(i)->data()->isEmpty())
             p->graph(i)->removeFromLegend();
-    p->legend->setBorderPen(QPen(QColor(190, 190, 190), 0));
+    // Legend in a row under the axes (never over a curve or a marker label), as in print.
+    if (p->legend->visible() && p->legend->itemCount() > 0) {
+        auto* row = new QCPLayoutGrid;
+        p->plotLayout()->addElement(1, 0, row); // the axis rect is (0, 0)
+        row->setMargins(QMargins(0, 0, 0, 0));
+        row->addElement(0, 0, p->legend); // takes it out of the axis rect's inset layout
+        p->legend->setWrap(p->legend->itemCount() == 4 ? 2 : 3);
+        p->legend->setFillOrder(QCPLegend::foColumnsFirst, true); // rearranges with the wrap
+        p->legend->setBorderPen(Qt::NoPen);
+        p->legend->setBrush(Qt::NoBrush);
+        p->legend->setMargins(QMargins(4, 0, 4, 2));
+        p->plotLayout()->setRowStretchFactor(1, 0.001);
+    }
     // Same legend size in every figure; no ligatures (searchable labels, see bodyFont).
     auto plain = [](QFont f) {
         f.setLetterSpacing(QFont::AbsoluteSpacing, 0.02);
@@ -61,113 +67,19 @@ Figure fromView(std::unique_ptr<QWidget> owner, QCustomPlot* plot, const QString
     return f;
 }
 
-std::unique_ptr<QCustomPlot> newPlot() {
-    auto p = std::make_unique<QCustomPlot>();
-    plot::applyStyle(p.get());
-    p->legend->setVisible(true);
-    QFont lf = p->legend->font();
-    lf.setPointSizeF(8);
-    p->legend->setFont(lf);
-    return p;
-}
-
-/// Positive finite minimum and maximum of the y data of every graph.
-std::pair<double, double> positiveRange(QCustomPlot* p) {
-    double lo = std::numeric_limits<double>::infinity(), hi = 0;
-    for (int i = 0; i < p->graphCount(); ++i)
-        for (auto it = p->graph(i)->data()->constBegin(); it != p->graph(i)->data()->constEnd(); ++it)
-            if (std::isfinite(it->value) && it->value > 0) {
-                lo = std::min(lo, it->value);
-                hi = std::max(hi, it->value);
-            }
-    return {lo, hi};
-}
-
-/// Ticks of a logarithmic axis that read well on paper: 1-2-5 per decade over a short range,
-/// one per decade over a long one (QCustomPlot's log ticker falls back to linear steps below
-/// 1.6 decades).
-QSharedPointer<QCPAxisTickerText> logTicker(double lo, double hi) {
-    auto t = QSharedPointer<QCPAxisTickerText>::create();
-    t->setSubTickCount(0);
-    if (!(lo > 0) || !(hi > lo))
-        return t;
-    const bool fine = std::log10(hi / lo) < 2.5;
-    for (int k = int(std::floor(std::log10(lo))) - 1; k <= int(std::ceil(std::log10(hi))); ++k)
-        for (double m : fine ? std::vector<double>{1, 2, 5} : std::vector<double>{1}) {
-            const double v = m * std::pow(10.0, k);
-            if (v >= lo * 0.999 && v <= hi * 1.001)
-                t->addTick(v, QString::number(v, 'g', 6));
-        }
-    return t;
-}
-
-QCPGraph* addLine(QCustomPlot* p, const QString& name, const QPen& pen) {
-    QCPGraph* g = p->addGraph();
-    g->setName(name);
-    g->setPen(pen);
-    return g;
-}
-
-void setBranch(QCPGraph* g, const FrfBranch& b) {
-    QVector<double> x, y;
-    for (std::size_t i = 0; i < b.frequencyHz.size() && i < b.transmissibility.size(); ++i)
-        if (std::isfinite(b.transmissibility[i]) && b.transmissibility[i] > 0) {
-            x.push_back(b.frequencyHz[i]);
-            y.push_back(b.transmissibility[i]);
-        }
-    g->setData(x, y, true);
-}
-
 Figure transmissibility(const ReportData& d, int w, int h) {
-    auto p = newPlot();
-    QCustomPlot* plt = p.get();
+    // The GUI's own view: original vs combined linear, time domain up/down, jumps and the
+    // isolation onset marked. Only its plot is drawn (not its editors).
     const bool two = d.hasAdded;
-    if (two && d.original.linear && d.original.linear->hasUp)
-        setBranch(addLine(plt, QObject::tr("Original alone (linear)"),
-                          QPen(plot::originalColor(), 1.6, Qt::DashLine)),
-                  d.original.linear->up);
-    if (d.combined.linear && d.combined.linear->hasUp)
-        setBranch(addLine(plt, two ? QObject::tr("Combined (linear)") : QObject::tr("Linear"),
-                          QPen(plot::totalColor(), 2.0)),
-                  d.combined.linear->up);
-    if (d.combined.time) {
-        const FrfResult& t = *d.combined.time;
-        if (t.hasUp) {
-            QCPGraph* g = addLine(plt, QObject::tr("Time domain, sweep up"),
-                                  QPen(plot::addedColor(), 1.4));
-            g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, 4));
-            setBranch(g, t.up);
-        }
-        if (t.hasDown) {
-            QCPGraph* g = addLine(plt, QObject::tr("Time domain, sweep down"),
-                                  QPen(plot::stableColor(), 1.4, Qt::DashLine));
-            g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle,
-                                               QPen(plot::stableColor(), 1.2), Qt::white, 5));
-            setBranch(g, t.down);
-        }
-    }
-    plt->xAxis->setScaleType(QCPAxis::stLogarithmic);
-    plt->yAxis->setScaleType(QCPAxis::stLogarithmic);
-    plt->xAxis->setLabel(QObject::tr("Frequency (Hz)"));
-    plt->yAxis->setLabel(QObject::tr("Transmissibility |X|/|Y|"));
-    const double fLo = d.design.excitation.fMin, fHi = d.design.excitation.fMax;
-    plt->xAxis->setRange(fLo, fHi);
-    plt->xAxis->setTicker(logTicker(fLo, fHi));
-    auto [lo, hi] = positiveRange(plt);
-    if (!(hi > 0)) {
-        lo = 0.01;
-        hi = 10;
-    }
-    lo = std::max(lo, hi * 1e-5);
-    plt->yAxis->setRange(lo / 1.5, hi * 1.5);
-    plt->yAxis->setTicker(logTicker(lo / 1.5, hi * 1.5));
-    auto* one = new QCPItemStraightLine(plt);
-    one->point1->setCoords(1, 1);
-    one->point2->setCoords(10, 1);
-    one->setPen(QPen(QColor(130, 130, 130), 1, Qt::DotLine));
-    // Low frequencies below T = 1 are empty on every transmissibility curve.
-    plt->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignLeft);
-
+    auto v = std::make_unique<TransmissibilityView>();
+    v->resize(w, h);
+    v->setExcitation(d.design.excitation, d.design.payload.coordinate);
+    v->setLinear(two ? d.original.linear : std::nullopt, d.combined.linear);
+    if (d.combined.time)
+        v->setTime(*d.combined.time);
+    else
+        v->clearTime();
+    QCustomPlot* plt = v->plot();
     const auto qu = units::forCoordinate(d.design.payload.coordinate);
     QString cap = QObject::tr("Base-excitation transmissibility of the absolute displacement");
     cap += two ? QObject::tr(": original system alone and combined isolator, linearised at the "
@@ -178,32 +90,21 @@ Figure transmissibility(const ReportData& d, int w, int h) {
                            "at base amplitude Y = %2")
                    .arg(two ? QObject::tr("combined isolator's") : QObject::tr("nonlinear"),
                         units::format(d.design.excitation.amplitude, qu));
-    cap += QObject::tr(". Dotted: T = 1.");
-    return fromView(std::move(p), plt, cap, w, h);
+    cap += QStringLiteral(".");
+    return fromView(std::move(v), plt, cap, w, h);
 }
 
 Figure freeResponseFigure(const ReportData& d, int w, int h) {
-    auto p = newPlot();
-    QCustomPlot* plt = p.get();
     const auto qu = units::forCoordinate(d.design.payload.coordinate);
-    auto add = [&](const SystemResults& s, const QString& name, const QPen& pen) {
-        if (!s.free || !s.cheap.statics.operatingPoint)
-            return;
-        const double q0 = s.cheap.statics.operatingPoint->q;
-        addLine(plt, name, pen)->setData(QVector<double>(s.free->t.begin(), s.free->t.end()),
-                                         scaled(s.free->q, qu.factor, q0), true);
-    };
     const bool two = d.hasAdded;
-    if (two)
-        add(d.original, QObject::tr("Original alone"), QPen(plot::originalColor(), 1.5, Qt::DashLine));
-    add(d.combined, two ? QObject::tr("Combined") : QObject::tr("Free response"),
-        QPen(plot::totalColor(), 1.8));
-    plt->xAxis->setLabel(QObject::tr("Time t (s)"));
-    plt->yAxis->setLabel(QObject::tr("q − q_op (%1)").arg(qu.symbol));
-    plt->rescaleAxes();
-    const QCPRange yr = plt->yAxis->range();
-    plt->yAxis->setRange(yr.lower - 0.08 * yr.size(), yr.upper + 0.25 * yr.size());
-    plt->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+    auto qop = [](const SystemResults& s) {
+        return s.cheap.statics.operatingPoint ? s.cheap.statics.operatingPoint->q : 0.0;
+    };
+    auto v = std::make_unique<FreeResponseView>();
+    v->resize(w, h);
+    v->setData(two ? d.original.free : std::nullopt, qop(d.original), d.combined.free,
+               qop(d.combined), d.design.payload.coordinate);
+    QCustomPlot* plt = v->plot();
     QString cap = QObject::tr("Free response from an initial displacement of %1 from the "
                               "operating point, released at rest, with the full nonlinear "
                               "A(q), F(q) and viscous damping")
@@ -215,7 +116,7 @@ Figure freeResponseFigure(const ReportData& d, int w, int h) {
         cap += QObject::tr(" (original alone: %1)")
                    .arg(units::format(*d.original.free->periodS, {QStringLiteral("s"), 1.0}));
     cap += QStringLiteral(".");
-    return fromView(std::move(p), plt, cap, w, h);
+    return fromView(std::move(v), plt, cap, w, h);
 }
 
 } // namespace
