@@ -188,12 +188,12 @@ QString titleBlock(const ReportData& d) {
         headline = esc(d.combined.cheap.error);
         badge = QStringLiteral("<span style=\"color:#cc0000; font-weight:bold\">INVALID</span>");
     } else if (d.hasAdded) {
-        headline = QStringLiteral("Natural frequency: original system alone <b>%1</b> &rarr; "
-                                  "combined <b>%2</b>")
+        headline = QStringLiteral("Natural frequency: original system alone <span style=\"font-size:10.5pt; font-weight:bold\">%1</span> &rarr; "
+                                  "combined <span style=\"font-size:10.5pt; font-weight:bold\">%2</span>")
                        .arg(oop ? fnHz(oop->fnHz) : QStringLiteral("unstable"),
                             cop ? fnHz(cop->fnHz) : QStringLiteral("unstable"));
     } else {
-        headline = QStringLiteral("Natural frequency: <b>%1</b>")
+        headline = QStringLiteral("Natural frequency: <span style=\"font-size:10.5pt; font-weight:bold\">%1</span>")
                        .arg(cop ? fnHz(cop->fnHz) : QStringLiteral("unstable"));
     }
     h += QStringLiteral("<table width=\"100%\" style=\"margin-top:6px; margin-bottom:8px\"><tr>"
