@@ -9,6 +9,7 @@
 #include "Project.h"
 #include "ProjectFile.h"
 #include "ResultsPanel.h"
+#include "report/ReportExport.h"
 #include "FreeResponseView.h"
 #include "SweepView.h"
 #include "TransmissibilityView.h"
@@ -133,6 +134,12 @@ void MainWindow::buildActions() {
     file->addAction(tr("Re&vert"), this, &MainWindow::revert);
     file->addSeparator();
     buildExportMenus(file);
+    file->addAction(tr("Export &Report (PDF)…"), this, [this] {
+        const QString name = m_project->isUntitled() ? m_project->displayName()
+                                                     : m_project->filePath();
+        exportReportInteractive(this, m_project->committedDesign(), name,
+                                m_project->displayName());
+    })->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_P));
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);

@@ -1,12 +1,16 @@
 // Isolab: the GUI with no sub-command, the headless command line with one.
+#include "ExpensiveRunner.h"
 #include "MainWindow.h"
+#include "docks/AnalysisDocks.h"
 #include "Project.h"
 #include "ProjectFile.h"
 #include "cli/Cli.h"
+#include "cli/ReportCommand.h"
 
 #include <QApplication>
 #include <QCoreApplication>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QMessageBox>
 #include <QTimer>
@@ -20,6 +24,16 @@ int main(int argc, char** argv) {
     for (int i = 0; i < argc; ++i)
         args << QString::fromLocal8Bit(argv[i]);
     isolab::initResources();
+    if (isolab::cli::needsGuiApplication(args)) {
+        // The report draws the GUI's own plot widgets: a QApplication on the offscreen
+        // platform, still no display needed.
+        isolab::cli::useOffscreenPlatform();
+        QApplication app(argc, argv);
+        QCoreApplication::setApplicationName("isolab");
+        QTextStream out(stdout), err(stderr);
+        isolab::cli::Io io{out, err};
+        return isolab::cli::run(args, io);
+    }
     if (isolab::cli::isHeadless(args)) {
         // Headless: no QApplication, so no display or platform plugin is needed.
         QCoreApplication app(argc, argv);
@@ -64,14 +78,23 @@ int main(int argc, char** argv) {
     if (!screenshot.isEmpty()) {
         w.resize(1400, 900);
         w.show();
-        // Let layouts settle and the analyses finish, then grab the window.
-        QTimer::singleShot(400, &w, [&] {
+        // Let layouts settle and the analyses finish (the time-domain sweep runs in the
+        // background), then grab the window; give up waiting after a minute.
+        auto* poll = new QTimer(&w);
+        QElapsedTimer waited;
+        waited.start();
+        QObject::connect(poll, &QTimer::timeout, &w, [&, poll] {
+            const isolab::ExpensiveRunner* runner = w.analysisDocks()->expensiveRunner();
+            if (waited.elapsed() < 500 || (runner->isBusy() && waited.elapsed() < 60000))
+                return;
+            poll->stop();
             QApplication::processEvents();
             const bool ok = w.grab().save(screenshot);
             QTextStream(ok ? stdout : stderr)
                 << (ok ? "wrote " : "isolab: cannot write ") << screenshot << "\n";
             QApplication::exit(ok ? 0 : 2);
         });
+        poll->start(100);
         return app.exec();
     }
     w.show();

@@ -2,6 +2,7 @@
 
 #include "cli/CliSupport.h"
 #include "cli/Commands.h"
+#include "cli/ReportCommand.h"
 #include "model/Design.hpp"
 
 #include <exception>
@@ -23,7 +24,7 @@ const QList<Command>& commands() {
          "the parameter value that gives a target natural frequency", runSolve},
         {"load-sensitivity", "FILE --from M1 --to M2 --steps N [--json | --csv OUT]",
          "fn against payload mass, for each re-centring mode", runLoadSensitivity},
-        {"report", "FILE -o REPORT.pdf", "vector PDF design report", {}},
+        {"report", "FILE -o REPORT.pdf", "vector PDF design report", runReportCommand},
         {"validate", "FILE", "check a project file; prints ok or every problem", runValidate},
         {"examples", "", "list the bundled examples", runExamples},
     };
