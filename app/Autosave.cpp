@@ -56,7 +56,12 @@ bool Autosave::saveNow() {
     QSaveFile f(m_sessionFile);
     if (!f.open(QIODevice::WriteOnly))
         return false;
-    f.write(m_project->toBytes());
+    const QByteArray bytes = m_project->toBytes();
+    // flush(): Qt 6.4's commit() does not see a short write (disk full) and would keep half a file.
+    if (f.write(bytes) != bytes.size() || !f.flush()) {
+        f.cancelWriting();
+        return false;
+    }
     if (!f.commit())
         return false;
     // Remember where it came from, so recovery can offer the original name.

@@ -15,6 +15,7 @@
 #include <QMutex>
 #include <QSaveFile>
 
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <optional>
@@ -170,12 +171,12 @@ private:
     bool m_first = true;
 };
 
-/// Extras of a section ("payload.color" for section "payload"), in key order.
+/// Extras of a section ("payload.color" for section "payload"), in key order. A kept key may
+/// itself hold a dot ("payload.color.rgb" is the key "color.rgb"): written here too, not lost.
 void writeSectionExtras(ObjectWriter& w, const Design& d, const std::string& section) {
     const std::string prefix = section + ".";
     for (const auto& [k, v] : d.extra)
-        if (k.size() > prefix.size() && k.compare(0, prefix.size(), prefix) == 0 &&
-            k.find('.', prefix.size()) == std::string::npos)
+        if (k.size() > prefix.size() && k.compare(0, prefix.size(), prefix) == 0)
             w.raw(k.substr(prefix.size()), v);
 }
 
@@ -340,6 +341,10 @@ QString pathAtOffset(const QByteArray& text, qsizetype offset) {
             path += QStringLiteral("[%1]").arg(f.index);
         }
     }
+    // Deeply nested input (the parser stops at 1024 levels): keep the message one short line.
+    if (path.size() > 120)
+        path = path.left(60) + QStringLiteral("...") + path.right(40) +
+               QStringLiteral(" (%1 levels deep)").arg(stack.size());
     return path;
 }
 
@@ -584,6 +589,9 @@ std::vector<std::array<double, 2>> Reader::csv(const QString& name, const QStrin
                              ? name
                              : QDir(m_baseDir).filePath(name);
     QFile f(full);
+    // A device or pipe (/dev/stdin, a FIFO) could block the reader forever.
+    if (QFileInfo::exists(full) && !QFileInfo(full).isFile())
+        fail(path, "the CSV file \"" + name + "\" is not a regular file");
     if (QFileInfo(full).size() > kMaxFileSize)
         fail(path, "the CSV file \"" + name + "\" is larger than 16 MiB");
     if (!f.open(QIODevice::ReadOnly | QIODevice::Text))
@@ -826,9 +834,9 @@ QByteArray toJson(const ProjectDocument& doc) {
     const Design& d = doc.design;
     QByteArray out;
     out += "{\n";
-    auto member = [&](const char* key) {
+    auto member = [&](const std::string& key) { // std::string: a kept key may hold a NUL
         out += "  ";
-        appendString(out, std::string(key));
+        appendString(out, key);
         out += ": ";
     };
     auto next = [&] { out += ",\n"; };
@@ -916,7 +924,7 @@ QByteArray toJson(const ProjectDocument& doc) {
         if (dot != std::string::npos && sections.count(k.substr(0, dot)))
             continue; // written inside its section
         next();
-        member(k.c_str());
+        member(k);
         out += QByteArray::fromStdString(v);
     }
     out += "\n}\n";
@@ -928,8 +936,12 @@ void write(const QString& path, const ProjectDocument& doc) {
     QSaveFile f(path);
     if (!f.open(QIODevice::WriteOnly))
         throw ProjectFileError(path, {}, "cannot save: " + f.errorString());
-    if (f.write(data) != data.size()) {
-        const QString why = f.errorString();
+    // flush() before commit(): Qt 6.4's commit() returns true after a short write (disk full,
+    // RLIMIT_FSIZE) that only the flush reports, and would rename a truncated file over the old.
+    errno = 0;
+    if (f.write(data) != data.size() || !f.flush()) {
+        // After a short write Qt says "Unknown error"; errno still holds the cause (ENOSPC, EFBIG).
+        const QString why = errno != 0 ? qt_error_string(errno) : f.errorString();
         f.cancelWriting();
         throw ProjectFileError(path, {}, "cannot save: " + why);
     }

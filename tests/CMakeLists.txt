@@ -21,6 +21,7 @@ isolab_add_tests(core isolab_core)
 isolab_add_tests(app isolab_app)
 isolab_add_tests(widgets isolab_widgets)
 isolab_add_tests(cli isolab_app)
+isolab_add_tests(reliability isolab_app)
 
 # Packaging: cpack from this build tree into a temporary folder, then checks the .deb and
 # .tar.gz (files, Depends, desktop entry, MIME, metainfo, icons, the packaged binary runs).
