@@ -38,9 +38,15 @@ int runLoadSensitivity(const QStringList& args, Io& io) {
                                    {"q_none", num(p.qNone)},
                                    {"q_continuous", num(p.qContinuous)},
                                    {"q_ratchet", num(p.qRatchet)}});
-        io.out << jsonText({{"status", QString::fromStdString(r.status)},
-                            {"ratchet_step", num(r.ratchetStep)},
-                            {"points", pts}});
+        // Exit 1 (nothing stable) must not say "ok": a status and a reason, as SPEC §3 wants.
+        QJsonObject o{{"status", good == 0 && r.status == "ok" ? QStringLiteral("no_stable_point")
+                                                               : QString::fromStdString(r.status)},
+                      {"ratchet_step", num(r.ratchetStep)},
+                      {"points", pts}};
+        if (good == 0)
+            o.insert("reason", QStringLiteral("no payload mass in the range has a stable "
+                                              "operating point"));
+        io.out << jsonText(o);
     } else if (opt.has("--csv")) {
         std::vector<std::vector<std::optional<double>>> rows;
         for (const auto& p : r.points)

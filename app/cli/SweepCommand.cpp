@@ -47,9 +47,14 @@ int runSweep(const QStringList& args, Io& io) {
             }
             pts.append(j);
         }
-        io.out << jsonText({{"status", QString::fromStdString(r.status)},
-                            {"param", param},
-                            {"points", pts}});
+        // Exit 1 (nothing stable) must not say "ok": a status and a reason, as SPEC §3 wants.
+        QJsonObject o{{"status", good == 0 && r.status == "ok" ? QStringLiteral("no_stable_point")
+                                                               : QString::fromStdString(r.status)},
+                      {"param", param},
+                      {"points", pts}};
+        if (good == 0)
+            o.insert("reason", "no value of " + param + " gives a stable operating point");
+        io.out << jsonText(o);
     } else if (opt.has("--csv")) {
         std::vector<std::vector<std::optional<double>>> rows;
         for (const auto& p : r.points) {
