@@ -6,6 +6,8 @@
 #include "report/ReportWriter.h"
 
 #include <QApplication>
+#include <QDir>
+#include <QFile>
 #include <QFileInfo>
 
 #include <atomic>
@@ -22,6 +24,15 @@ bool needsGuiApplication(const QStringList& args) {
 void useOffscreenPlatform() {
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
         qputenv("QT_QPA_PLATFORM", "offscreen");
+    // A headless run (CI, ssh) often has no XDG_RUNTIME_DIR; Qt then picks a folder itself but
+    // prints a warning on stderr, which would break the one-line error contract of the CLI.
+    if (qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) {
+        const QString dir = QDir::tempPath() + QStringLiteral("/runtime-isolab-%1").arg(getuid());
+        QDir().mkpath(dir);
+        QFile::setPermissions(dir, QFileDevice::ReadOwner | QFileDevice::WriteOwner |
+                                       QFileDevice::ExeOwner);
+        qputenv("XDG_RUNTIME_DIR", dir.toLocal8Bit());
+    }
 }
 
 int runReportCommand(const QStringList& args, Io& io) {

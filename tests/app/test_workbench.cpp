@@ -54,6 +54,11 @@ private slots:
         QVERIFY(w.runner()->cheap()->curves.total.U != total0);
         QCOMPARE(w.project()->undoStack()->count(), 0); // live preview, no command yet
         QTest::mouseMove(surface, p0 + QPoint(0, 40));
+        // Documentation image of a drag in progress, when asked for.
+        if (!qEnvironmentVariableIsEmpty("ISOLAB_SHOT_DIR")) {
+            QCoreApplication::processEvents();
+            w.grab().save(qEnvironmentVariable("ISOLAB_SHOT_DIR") + "/drag-in-progress.png");
+        }
         QTest::mouseRelease(surface, Qt::LeftButton, Qt::NoModifier, p0 + QPoint(0, 40));
         QVERIFY(!ed->isDragging());
         QCOMPARE(w.project()->undoStack()->count(), 1);

@@ -227,8 +227,8 @@ private slots:
             << "--steps";
         QTest::newRow("solve no target")
             << QStringList{"solve", "example:driver-seat", "--param", "added[0].stiffness"} << "--target-fn";
-        QTest::newRow("report") << QStringList{"report", "example:driver-seat", "-o", "x.pdf"}
-                                << "not built yet";
+        QTest::newRow("report without -o") << QStringList{"report", "example:driver-seat"}
+                                           << "-o";
     }
     void badInputExitsTwoWithOneLine() {
         QFETCH(QStringList, args);
