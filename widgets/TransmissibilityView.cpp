@@ -133,11 +133,17 @@ TransmissibilityView::TransmissibilityView(QWidget* parent) : QWidget(parent) {
     bottom->addWidget(m_restart);
     bottom->addWidget(m_cancel);
     bottom->addWidget(m_progress);
-    bottom->addWidget(m_readout, 5);
-    bottom->addWidget(m_status, 2);
+    bottom->addStretch(1);
     bottom->addWidget(small(tr("T at"), this));
     bottom->addWidget(m_evalFreq);
     lay->addLayout(bottom);
+    // The readout and the sweep status get a line of their own: side by side with the buttons
+    // they were clipped at the default window size.
+    auto* info = new QHBoxLayout;
+    m_status->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    info->addWidget(m_readout, 3);
+    info->addWidget(m_status, 2);
+    lay->addLayout(info);
 
     // Log-log axes.
     m_plot->xAxis->setScaleType(QCPAxis::stLogarithmic);
@@ -203,6 +209,10 @@ TransmissibilityView::TransmissibilityView(QWidget* parent) : QWidget(parent) {
     QFont lf = m_plot->legend->font();
     lf.setPointSizeF(8);
     m_plot->legend->setFont(lf);
+    // Compact: the dock is short and the legend must not hide the resonance.
+    m_plot->legend->setRowSpacing(-3);
+    m_plot->legend->setIconSize(20, 8);
+    m_plot->legend->setBrush(QColor(255, 255, 255, 200));
     m_plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignLeft);
     PlotExport::installContextMenu(m_plot, QStringLiteral("transmissibility"));
     setDb(false);
