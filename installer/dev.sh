@@ -32,6 +32,11 @@ case "$cmd" in
     build_all
     cd "$build"
     QT_QPA_PLATFORM=offscreen ctest --output-on-failure --parallel "$(nproc)" "$@"
+    # CI only (CI=true): the same suite again under ASan + UBSan in build-asan/ (a second full
+    # build, ~1.5 min of tests). Developers run it with `installer/dev.sh sanitize`.
+    if [ "${CI:-}" = "true" ] && [ "${ISOLAB_CI_SANITIZE:-1}" = "1" ]; then
+      bash "$here/dev.sh" sanitize
+    fi
     ;;
   sanitize)
     bash "$here/setup.sh"
