@@ -192,8 +192,9 @@ void AnalysisDocks::onCheap(const std::shared_ptr<const CheapResults>& r) {
     m_trans->setLinear(m_linearOriginal, m_linear, reason);
     if (!m_project->isPreviewing())
         m_sweep->setDesign(m_project->committedDesign());
-    // Free response: synchronous while it stays cheap; during a drag only when it is quick.
-    if (m_project->isPreviewing() && m_freeMs > 20) {
+    // Free response: synchronous while it stays cheap; during a drag only when it is quick and
+    // on screen (it is not one of the cheap views: a hidden tab waits for the release).
+    if (m_project->isPreviewing() && (m_freeMs > 20 || !m_free->isVisible())) {
         m_freeDeferred = true;
     } else {
         m_freeDeferred = false;

@@ -417,10 +417,20 @@ void ParameterDock::rebuild() {
 void ParameterDock::refreshValues() {
     const Design& d = m_project->design();
     // Solved "balance" values are shown greyed with their solved value.
+    // Solving "balance" costs a model build: only when a shown parameter is balanced.
+    bool anyBalanced = false;
+    for (auto it = m_rows.cbegin(); it != m_rows.cend() && !anyBalanced; ++it) {
+        try {
+            anyBalanced = isBalanced(d, it.key().toStdString());
+        } catch (const DesignError&) {
+        }
+    }
     std::optional<Design> resolved;
-    try {
-        resolved = Model::build(d).design();
-    } catch (const DesignError&) {
+    if (anyBalanced) {
+        try {
+            resolved = Model::build(d).design();
+        } catch (const DesignError&) {
+        }
     }
     for (auto it = m_rows.begin(); it != m_rows.end(); ++it) {
         Row& r = it.value();

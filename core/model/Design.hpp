@@ -21,6 +21,7 @@ struct Payload {
     Coordinate coordinate = Coordinate::Translation;
     Orientation orientation = Orientation::Vertical;
     double arm = 1.0;                            ///< m, rotation only: payload distance from the hinge
+    bool operator==(const Payload&) const = default;
 };
 
 /// One element of the original or added system, as stored in a file.
@@ -86,10 +87,6 @@ struct Design {
     bool operator==(const Design&) const = default;
 };
 
-inline bool operator==(const Payload& a, const Payload& b) {
-    return a.mass == b.mass && a.coordinate == b.coordinate && a.orientation == b.orientation &&
-           a.arm == b.arm;
-}
 
 /// A problem with the design, named by its JSON path (e.g. "added[0].stiffness").
 class DesignError : public std::runtime_error {
