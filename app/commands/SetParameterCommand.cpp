@@ -6,24 +6,12 @@
 namespace isolab {
 
 namespace {
-// Marks or unmarks a parameter as "balance" on a design (the path's last segment is the key).
 void setBalanceFlag(Design& d, const QString& path, bool on, double value) {
-    setParameter(d, path.toStdString(), value); // also clears the balance flag
-    if (!on)
-        return;
-    // Re-mark: find the element through a probe set (ParamPath has no element accessor).
-    const int dot = path.lastIndexOf('.');
-    const std::string key = path.mid(dot + 1).toStdString();
-    const std::string elementPath = path.left(dot).toStdString();
-    auto mark = [&](std::vector<ElementData>& list, const char* name) {
-        for (std::size_t i = 0; i < list.size(); ++i)
-            if (elementPath == std::string(name) + "[" + std::to_string(i) + "]") {
-                list[i].balance.insert(key);
-                list[i].numbers.erase(key);
-            }
-    };
-    mark(d.original, "original");
-    mark(d.added, "added");
+    const std::string p = path.toStdString();
+    if (on)
+        setBalance(d, p);
+    else
+        setParameter(d, p, value); // also clears the balance flag
 }
 } // namespace
 

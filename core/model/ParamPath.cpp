@@ -157,6 +157,19 @@ void setParameter(Design& d, const std::string& path, double value) {
         owner->balance.erase(key);
 }
 
+void setBalance(Design& d, const std::string& path) {
+    ElementData* owner = nullptr;
+    std::string key;
+    locate(d, path, &owner, &key);
+    if (!owner)
+        throw DesignError(path, "only element parameters can be \"balance\"");
+    const ParamSpec* spec = findElementType(owner->type)->param(key);
+    if (!spec || !spec->balanceAllowed)
+        throw DesignError(path, "\"balance\" is not allowed here");
+    owner->numbers.erase(key);
+    owner->balance.insert(key);
+}
+
 bool isBalanced(const Design& d, const std::string& path) {
     Design copy = d;
     ElementData* owner = nullptr;

@@ -15,6 +15,9 @@ namespace isolab {
 double getParameter(const Design& d, const std::string& path);
 /// Sets the value at path (the parameter stops being "balance"); throws DesignError.
 void setParameter(Design& d, const std::string& path, double value);
+/// Makes the element parameter at path "balance" (its number is dropped: the value is solved on
+/// build). Throws DesignError when the path names no element parameter or it cannot be balanced.
+void setBalance(Design& d, const std::string& path);
 /// Whether the parameter at path is currently "balance".
 bool isBalanced(const Design& d, const std::string& path);
 /// Every numeric parameter path of the design (for pickers).

@@ -144,6 +144,21 @@ private slots:
         QVERIFY(w.project()->committedDesign() == original);
     }
 
+    void balanceToggleIsOneUndoStep() {
+        MainWindow w;
+        QVERIFY(w.openFile("example:driver-seat", true));
+        Project* p = w.project();
+        QVERIFY(isBalanced(p->committedDesign(), "original[0].preload"));
+        // Fixing a balanced preload keeps its solved value (80 kg · 9.81 m/s²).
+        QVERIFY(p->setBalanced("original[0].preload", false));
+        QVERIFY(!isBalanced(p->committedDesign(), "original[0].preload"));
+        QVERIFY(std::abs(getParameter(p->committedDesign(), "original[0].preload") - 784.8) < 1e-9);
+        p->undoStack()->undo();
+        QVERIFY(isBalanced(p->committedDesign(), "original[0].preload"));
+        p->undoStack()->redo();
+        QVERIFY(!isBalanced(p->committedDesign(), "original[0].preload"));
+    }
+
     void autosaveWritesTheDesign() {
         MainWindow w;
         QVERIFY(w.openFile("example:driver-seat", true));

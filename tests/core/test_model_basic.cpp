@@ -1,5 +1,6 @@
 // The model against closed forms: the driver seat of SPEC §2 and the oblique-spring stiffness.
 #include "model/Model.hpp"
+#include "model/ParamPath.hpp"
 
 #include <QtTest>
 
@@ -58,6 +59,19 @@ private slots:
         d = driverSeat();
         d.operatingPoint = 0.1;
         QVERIFY_THROWS_EXCEPTION(DesignError, Model::build(d));
+    }
+    void balanceByPathRoundTrips() {
+        Design d = driverSeat();
+        QVERIFY(isBalanced(d, "original[0].preload"));
+        setParameter(d, "original[0].preload", 700.0);
+        QVERIFY(!isBalanced(d, "original[0].preload"));
+        QCOMPARE(getParameter(d, "original[0].preload"), 700.0);
+        setBalance(d, "original[0].preload");
+        QVERIFY(isBalanced(d, "original[0].preload"));
+        QVERIFY(std::abs(Model::build(d).eval(Group::Total, 0.0).F) < 1e-9);
+        // Not every parameter may be solved.
+        QVERIFY_THROWS_EXCEPTION(DesignError, setBalance(d, "added[0].stiffness"));
+        QVERIFY_THROWS_EXCEPTION(DesignError, setBalance(d, "payload.mass"));
     }
 };
 
