@@ -192,9 +192,10 @@ void AnalysisDocks::onCheap(const std::shared_ptr<const CheapResults>& r) {
     m_trans->setLinear(m_linearOriginal, m_linear, reason);
     if (!m_project->isPreviewing())
         m_sweep->setDesign(m_project->committedDesign());
-    // Free response: synchronous while it stays cheap; during a drag only when it is quick and
-    // on screen (it is not one of the cheap views: a hidden tab waits for the release).
-    if (m_project->isPreviewing() && (m_freeMs > 20 || !m_free->isVisible())) {
+    // Free response: synchronous, but not one of the cheap views that follow a drag (SPEC §5):
+    // a 10-period integration of both systems costs more than the rest of a mouse move, so it
+    // waits for the release.
+    if (m_project->isPreviewing()) {
         m_freeDeferred = true;
     } else {
         m_freeDeferred = false;
