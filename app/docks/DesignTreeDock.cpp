@@ -22,7 +22,22 @@ QString elementTitle(const ElementData& e) {
     const QString type = t ? QString::fromStdString(t->label) : QString::fromStdString(e.type);
     return e.name.empty() ? type : QStringLiteral("%1 — %2").arg(QString::fromStdString(e.name), type);
 }
+// Only one "balance" per design: an added or duplicated element gets fixed values instead.
+void dropBalance(ElementData& e) {
+    for (const auto& key : e.balance)
+        e.numbers[key] = 0.0;
+    e.balance.clear();
+}
 } // namespace
+
+ElementData* DesignTreeDock::selectedElement(Design& d) const {
+    if (m_selection.kind != DesignSelection::Element)
+        return nullptr;
+    auto& list = m_selection.added ? d.added : d.original;
+    if (m_selection.index < 0 || m_selection.index >= static_cast<int>(list.size()))
+        return nullptr;
+    return &list[static_cast<std::size_t>(m_selection.index)];
+}
 
 DesignTreeDock::DesignTreeDock(Project* project, QWidget* parent)
     : QDockWidget(tr("Design"), parent), m_project(project) {
@@ -170,11 +185,8 @@ void DesignTreeDock::addElement(bool added, const QString& type) {
     for (const auto* l : {&d.original, &d.added})
         for (const auto& x : *l)
             hasBalance = hasBalance || !x.balance.empty();
-    if (hasBalance || added) {
-        for (const auto& key : e.balance)
-            e.numbers[key] = 0.0;
-        e.balance.clear();
-    }
+    if (hasBalance || added)
+        dropBalance(e);
     list.push_back(e);
     const ElementType* t = findElementType(e.type);
     m_project->editDesign(d, tr("Add %1").arg(t ? QString::fromStdString(t->label) : type));
@@ -182,13 +194,12 @@ void DesignTreeDock::addElement(bool added, const QString& type) {
 }
 
 void DesignTreeDock::removeSelected() {
-    if (m_selection.kind != DesignSelection::Element)
-        return;
     Design d = m_project->committedDesign();
-    auto& list = m_selection.added ? d.added : d.original;
-    if (m_selection.index < 0 || m_selection.index >= static_cast<int>(list.size()))
+    const ElementData* e = selectedElement(d);
+    if (!e)
         return;
-    const QString title = elementTitle(list[static_cast<std::size_t>(m_selection.index)]);
+    const QString title = elementTitle(*e);
+    auto& list = m_selection.added ? d.added : d.original;
     list.erase(list.begin() + m_selection.index);
     m_selection = {};
     m_project->editDesign(d, tr("Remove %1").arg(title));
@@ -196,19 +207,13 @@ void DesignTreeDock::removeSelected() {
 }
 
 void DesignTreeDock::duplicateSelected() {
-    if (m_selection.kind != DesignSelection::Element)
-        return;
     Design d = m_project->committedDesign();
-    auto& list = m_selection.added ? d.added : d.original;
-    if (m_selection.index < 0 || m_selection.index >= static_cast<int>(list.size()))
+    const ElementData* e = selectedElement(d);
+    if (!e)
         return;
-    ElementData copy = list[static_cast<std::size_t>(m_selection.index)];
-    if (!copy.balance.empty()) {
-        // Only one balance per design: the duplicate takes the solved value as fixed.
-        for (const auto& key : copy.balance)
-            copy.numbers[key] = 0.0;
-        copy.balance.clear();
-    }
+    ElementData copy = *e;
+    dropBalance(copy);
+    auto& list = m_selection.added ? d.added : d.original;
     list.insert(list.begin() + m_selection.index + 1, copy);
     const DesignSelection s{DesignSelection::Element, m_selection.added, m_selection.index + 1};
     m_project->editDesign(d, tr("Duplicate %1").arg(elementTitle(copy)));
@@ -230,27 +235,21 @@ void DesignTreeDock::moveSelected(int delta) {
 }
 
 void DesignTreeDock::setSelectedEnabled(bool enabled) {
-    if (m_selection.kind != DesignSelection::Element)
-        return;
     Design d = m_project->committedDesign();
-    auto& list = m_selection.added ? d.added : d.original;
-    auto& e = list[static_cast<std::size_t>(m_selection.index)];
-    if (e.enabled == enabled)
+    ElementData* e = selectedElement(d);
+    if (!e || e->enabled == enabled)
         return;
-    e.enabled = enabled;
-    m_project->editDesign(d, enabled ? tr("Enable %1").arg(elementTitle(e))
-                                     : tr("Disable %1").arg(elementTitle(e)));
+    e->enabled = enabled;
+    m_project->editDesign(d, enabled ? tr("Enable %1").arg(elementTitle(*e))
+                                     : tr("Disable %1").arg(elementTitle(*e)));
 }
 
 void DesignTreeDock::renameSelected(const QString& name) {
-    if (m_selection.kind != DesignSelection::Element)
-        return;
     Design d = m_project->committedDesign();
-    auto& list = m_selection.added ? d.added : d.original;
-    auto& e = list[static_cast<std::size_t>(m_selection.index)];
-    if (e.name == name.toStdString())
+    ElementData* e = selectedElement(d);
+    if (!e || e->name == name.toStdString())
         return;
-    e.name = name.toStdString();
+    e->name = name.toStdString();
     m_project->editDesign(d, tr("Rename to %1").arg(name));
 }
 

@@ -1,6 +1,8 @@
 #pragma once
 // The design tree: payload, damping, the original and the added system with their elements.
 // Add (from the catalogue palette), remove, duplicate, reorder, rename, enable/disable.
+#include "model/Design.hpp"
+
 #include <QDockWidget>
 
 class QTreeWidget;
@@ -41,6 +43,8 @@ signals:
 
 private:
     void rebuild();
+    /// The selected element of `d` (a copy of the design being edited), or nullptr.
+    ElementData* selectedElement(Design& d) const;
     void onItemChanged(QTreeWidgetItem* item, int column);
     void showContextMenu(const QPoint& pos);
     QMenu* paletteMenu(bool added, QWidget* parent);
