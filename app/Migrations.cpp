@@ -48,19 +48,20 @@ void v0to1(QJsonObject& root) {
 }
 
 using Step = void (*)(QJsonObject&);
-/// steps[v] migrates version v to v + 1.
-constexpr std::array<Step, kCurrentVersion - kOldestVersion> steps = {&v0to1};
+/// steps[v] migrates version v to v + 1; nullptr: the step only adds keys, a file of version v
+/// reads as it is (1 → 2 added `excitation.kind` and `excitation.force`).
+constexpr std::array<Step, kCurrentVersion - kOldestVersion> steps = {&v0to1, nullptr};
 
 } // namespace
 
 void migrate(QJsonObject& root, int fromVersion, QStringList& notes) {
     for (int v = fromVersion; v < kCurrentVersion; ++v) {
-        steps[static_cast<std::size_t>(v - kOldestVersion)](root);
         root.insert("version", v + 1);
-        notes << QStringLiteral("migrated from format version %1 to %2 (saving writes version %3)")
-                     .arg(v)
-                     .arg(v + 1)
-                     .arg(kCurrentVersion);
+        const Step step = steps[static_cast<std::size_t>(v - kOldestVersion)];
+        if (!step)
+            continue;
+        step(root);
+        notes << QStringLiteral("migrated from format version %1 to %2").arg(v).arg(v + 1);
     }
 }
 

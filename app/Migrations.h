@@ -8,8 +8,9 @@
 
 namespace isolab::Migrations {
 
-/// The version this program writes.
-inline constexpr int kCurrentVersion = 1;
+/// The newest version this program reads. Saving writes the oldest version that holds the
+/// design (version 1 unless a version-2 key such as `excitation.kind` is used).
+inline constexpr int kCurrentVersion = 2;
 /// The oldest version a migration exists from.
 inline constexpr int kOldestVersion = 0;
 

@@ -717,6 +717,13 @@ void Reader::read(QJsonObject root) {
 
     if (root.contains("excitation")) {
         const QJsonObject x = object(root.value("excitation"), "excitation");
+        if (x.contains("kind"))
+            d.excitation.kind = choice(x.value("kind"), "excitation.kind", {"base", "force"}) ==
+                                        "force"
+                                    ? ExcitationKind::Force
+                                    : ExcitationKind::Base;
+        if (x.contains("force"))
+            d.excitation.force = number(x.value("force"), "excitation.force");
         if (x.contains("amplitude"))
             d.excitation.amplitude = number(x.value("amplitude"), "excitation.amplitude");
         if (x.contains("f_min"))
@@ -725,7 +732,7 @@ void Reader::read(QJsonObject root) {
             d.excitation.fMax = number(x.value("f_max"), "excitation.f_max");
         if (x.contains("points"))
             d.excitation.points = integer(x.value("points"), "excitation.points");
-        keepUnknown(x, "excitation", {"amplitude", "f_min", "f_max", "points"});
+        keepUnknown(x, "excitation", {"kind", "force", "amplitude", "f_min", "f_max", "points"});
     }
 
     if (root.contains("view"))
@@ -767,7 +774,8 @@ const QStringList kSpecOrder = {"driver-seat",        "negative-stiffness-vertic
                                 "anti-vibration-table", "series-negative-stiffness",
                                 "horizontal-pendulum", "horizontal-zero-length",
                                 "lacoste",            "air-spring",
-                                "euler-spring",       "carrella-qzs"};
+                                "euler-spring",       "carrella-qzs",
+                                "machine-mount"};
 
 } // namespace
 
@@ -844,8 +852,10 @@ QByteArray toJson(const ProjectDocument& doc) {
     member("format");
     out += "\"isolab\"";
     next();
+    // Version 1 unless a version-2 key is used: older programs keep reading such files.
+    const bool forceKeys = d.excitation.kind != ExcitationKind::Base || d.excitation.force != 0;
     member("version");
-    appendNumber(out, Migrations::kCurrentVersion);
+    appendNumber(out, forceKeys ? 2 : 1);
     next();
     member("title");
     appendString(out, d.title);
@@ -907,6 +917,10 @@ QByteArray toJson(const ProjectDocument& doc) {
     member("excitation");
     {
         ObjectWriter w(out);
+        if (forceKeys) {
+            w.string("kind", d.excitation.kind == ExcitationKind::Force ? "force" : "base");
+            w.number("force", d.excitation.force);
+        }
         w.number("amplitude", d.excitation.amplitude);
         w.number("f_min", d.excitation.fMin);
         w.number("f_max", d.excitation.fMax);

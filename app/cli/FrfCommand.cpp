@@ -1,11 +1,12 @@
-// isolab frf FILE [--method linear|time|hb] [--direction up|down|both] [--frequencies …]
-//                 [--json | --csv OUT]: base-excitation transmissibility (SPEC §1.2 frf).
+// isolab frf FILE [--method linear|time|hb] [--direction up|down|both] [--harmonics H]
+//                 [--frequencies …] [--json | --csv OUT]: transmissibility (SPEC §1.2–1.4).
 #include "cli/CliSupport.h"
 #include "cli/Commands.h"
 
 #include "analysis/Dynamics.hpp"
 #include "model/Model.hpp"
 
+#include <cmath>
 #include <map>
 
 namespace isolab::cli {
@@ -13,7 +14,49 @@ namespace {
 
 QJsonObject branchJson(const FrfBranch& b) {
     return {{"frequency_hz", numArray(b.frequencyHz)},
-            {"transmissibility", numArray(b.transmissibility)}};
+            {"transmissibility", numArray(b.transmissibility)},
+            {"response_amplitude", numArray(b.responseAmplitude)}};
+}
+
+QJsonArray boolArray(const std::vector<bool>& v) {
+    QJsonArray a;
+    for (bool x : v)
+        a.append(x);
+    return a;
+}
+
+/// The harmonic-balance branch: arc-length order (frequency may go back), so no merging of
+/// rows by frequency as for the other methods.
+void hbText(const FrfResult& r, const Options& opt, Io& io) {
+    const FrfBranch& b = r.up;
+    if (opt.has("--csv")) {
+        std::vector<std::vector<std::optional<double>>> out;
+        for (std::size_t i = 0; i < b.frequencyHz.size(); ++i)
+            out.push_back({b.frequencyHz[i], b.transmissibility[i], b.responseAmplitude[i],
+                           b.stable[i] ? 1.0 : 0.0});
+        writeCsv(opt.value("--csv"),
+                 {"frequency_hz", "transmissibility", "response_amplitude", "stable"}, out, io);
+        return;
+    }
+    const FrfSummary& s = r.summary;
+    io.out << "method: hb (" << r.harmonics << " harmonics), status: "
+           << QString::fromStdString(r.status)
+           << (r.reason.empty() ? QString() : " (" + QString::fromStdString(r.reason) + ")") << "\n";
+    io.out << "peak (stable points): T = " << cell(s.peakTransmissibility) << " at "
+           << cell(s.peakFrequencyHz) << " Hz\n"
+           << "isolation from: " << cell(s.isolationOnsetHz) << " Hz\n"
+           << "jump up: " << cell(s.jumpUpHz) << " Hz, jump down: " << cell(s.jumpDownHz)
+           << " Hz\n"
+           << "truncation: " << cell(r.truncation) << "\n";
+    for (const FrfFold& f : r.folds)
+        io.out << "fold (" << (f.jumpDown ? "jump down" : "jump up") << "): "
+               << cell(f.frequencyHz) << " Hz, T = " << cell(f.transmissibility) << "\n";
+    io.out << "\n";
+    Table t({"frequency_hz", "transmissibility", "response_amplitude", "stability"});
+    for (std::size_t i = 0; i < b.frequencyHz.size(); ++i)
+        t.add({cell(b.frequencyHz[i]), cell(b.transmissibility[i]), cell(b.responseAmplitude[i]),
+               b.stable[i] ? QString("stable") : QString("UNSTABLE")});
+    io.out << t.text();
 }
 
 } // namespace
@@ -25,8 +68,12 @@ int runFrf(const QStringList& args, Io& io) {
           "linear: closed form at the operating point (default); time: stepped sine; hb: "
           "harmonic balance"},
          {"--direction", "up|down|both", "sweep direction of the time method (default both)"},
+         {"--harmonics", "H",
+          "harmonics of the hb method (default 7); hb follows the branch connected to the "
+          "response at f_min: detached branches (isolas) are not searched for"},
          {"--frequencies", "F1,F2,...", "frequencies in Hz (default: the design's excitation grid)"},
          {"--amplitude", "Y", "base amplitude (default: excitation.amplitude of the design)"},
+         {"--force", "F0", "force amplitude of a force excitation (default: excitation.force)"},
          {"--json", "", "print the result as JSON"},
          {"--csv", "OUT", "write frequency and transmissibility to OUT (- for standard output)"}});
     opt.exclusive({"--json", "--csv"});
@@ -56,12 +103,19 @@ int runFrf(const QStringList& args, Io& io) {
     fo.amplitude = opt.number("--amplitude", 0);
     if (fo.amplitude < 0)
         throw usageError("--amplitude: must be positive");
+    fo.force = opt.number("--force", 0);
+    if (fo.force < 0)
+        throw usageError("--force: must be positive");
+    const double harmonics = opt.number("--harmonics", 7);
+    if (!(harmonics >= 1 && harmonics <= 64) || harmonics != std::floor(harmonics))
+        throw usageError("--harmonics: expected a whole number from 1 to 64");
+    fo.harmonics = static_cast<int>(harmonics);
 
     const ProjectDocument doc = loadProject(opt.file(), io);
     const Model model = Model::build(doc.design);
     const StaticResult st = analyzeStatics(model);
     const FrfResult r = computeFrf(model, st, fo);
-    const bool ok = r.status == "ok";
+    const bool ok = r.status == "ok" || r.status == "unbounded"; // unbounded: a result too
     const bool twoBranches = r.hasUp && r.hasDown;
     const FrfSummary& s = r.summary;
 
@@ -80,6 +134,20 @@ int runFrf(const QStringList& args, Io& io) {
             const FrfBranch& b = r.hasUp ? r.up : r.down;
             o.insert("frequency_hz", numArray(b.frequencyHz));
             o.insert("transmissibility", numArray(b.transmissibility));
+            o.insert("response_amplitude", numArray(b.responseAmplitude));
+        }
+        if (fo.method == FrfMethod::HarmonicBalance) {
+            o.insert("stable", boolArray(r.up.stable));
+            QJsonArray folds;
+            for (const FrfFold& f : r.folds)
+                folds.append(QJsonObject{{"frequency_hz", num(f.frequencyHz)},
+                                         {"transmissibility", num(f.transmissibility)},
+                                         {"kind", f.jumpDown ? "jump_down" : "jump_up"}});
+            o.insert("folds", folds);
+            o.insert("harmonics", r.harmonics);
+            o.insert("truncation", num(r.truncation));
+            if (!r.periodDoublingHz.empty())
+                o.insert("period_doubling_hz", numArray(r.periodDoublingHz));
         }
         o.insert("peak_frequency_hz", num(s.peakFrequencyHz));
         o.insert("peak_transmissibility", num(s.peakTransmissibility));
@@ -87,6 +155,8 @@ int runFrf(const QStringList& args, Io& io) {
         o.insert("jump_up_hz", num(s.jumpUpHz));
         o.insert("jump_down_hz", num(s.jumpDownHz));
         io.out << jsonText(o);
+    } else if (fo.method == FrfMethod::HarmonicBalance) {
+        hbText(r, opt, io);
     } else {
         // Rows by frequency; a time sweep up and down shares the grid.
         std::map<double, std::pair<std::optional<double>, std::optional<double>>> rows;

@@ -1,8 +1,10 @@
 #pragma once
 /// @file Dynamics.hpp
-/// Base-excitation transmissibility and free response (SPEC §1.2).
-/// Relative coordinate z = q − y, harmonic base y = Y sin ωt:
-///     A z'' + c z' + F(z) = −A y''   (A taken at the operating point).
+/// Transmissibility and free response (SPEC §1.2–1.4).
+/// Base excitation: relative coordinate z = q − y, harmonic base y = Y sin ωt:
+///     A z'' + c z' + F(z) = −A y''   (A taken at the operating point), T = |X|/|Y|.
+/// Force excitation: base fixed, z = q − q_op, A z'' + c z' + F(q) − F(q_op) = F0 sin ωt,
+///     T = |F_T|/F0 of the fundamental, F_T = F(q) − F(q_op) + c z' (force to the ground).
 
 #include "analysis/Statics.hpp"
 #include "numerics/Progress.hpp"
@@ -21,6 +23,8 @@ struct FrfOptions {
     SweepDirection direction = SweepDirection::Both;
     std::vector<double> frequenciesHz; ///< empty: excitation.points log-spaced f_min … f_max
     double amplitude = 0;              ///< base amplitude Y; 0: the design's excitation.amplitude
+    double force = 0;                  ///< force amplitude F0; 0: the design's excitation.force
+    int harmonics = 7;                 ///< HB: harmonics above the mean
     double steadyTol = 1e-6; ///< relative change of the fundamental between consecutive periods
     double odeRelTol = 1e-8;
     double odeAbsTol = 1e-12; ///< scaled by the amplitude
@@ -32,9 +36,18 @@ struct FrfOptions {
 
 struct FrfBranch {
     std::vector<double> frequencyHz;
-    std::vector<double> transmissibility; ///< |X|/|Y| of the fundamental of q = z + y
-    std::vector<double> peakToPeak;       ///< peak-to-peak ratio of q over y
+    std::vector<double> transmissibility; ///< |X|/|Y| (base) or |F_T|/F0 (force), fundamental
+    std::vector<double> responseAmplitude; ///< fundamental amplitude of z (stroke), q units
+    std::vector<double> peakToPeak;       ///< peak-to-peak ratio of q over y (base)
     std::vector<bool> converged;
+    std::vector<bool> stable;             ///< HB: every Floquet multiplier inside the unit circle
+};
+
+/// A fold (turning point) of a harmonic-balance branch.
+struct FrfFold {
+    double frequencyHz = 0, transmissibility = 0, responseAmplitude = 0;
+    bool jumpDown = false; ///< where the resonant stable branch ends; else the jump back up
+    std::size_t before = 0; ///< the fold lies between branch points `before` and `before + 1`
 };
 
 struct FrfSummary {
@@ -48,6 +61,10 @@ struct FrfResult {
     FrfBranch up, down;
     bool hasUp = true, hasDown = false;
     FrfSummary summary;
+    std::vector<FrfFold> folds;     ///< HB, in branch order
+    int harmonics = 0;              ///< HB
+    std::optional<double> truncation; ///< HB: max over the branch of |highest harmonic|/|fundamental|
+    std::vector<double> periodDoublingHz; ///< HB: where a multiplier passes through −1
     std::string status = "ok"; ///< "ok", "cancelled", "escaped", "unstable", …
     std::string reason;        ///< e.g. "escaped the well at 3.4 Hz"
 };
@@ -63,6 +80,11 @@ FrfResult linearFrf(const Model& model, const StaticResult& statics, const FrfOp
 /// and/or down carrying the state; jumps refined by bisection to 0.1 %.
 FrfResult timeFrf(const Model& model, const StaticResult& statics, const FrfOptions& options,
                   const Progress& progress = {});
+
+/// Harmonic balance with pseudo-arc-length continuation from f_min to f_max and the stability
+/// of every point (HarmonicBalance.cpp; SPEC §1.4). The branch is in arc-length order.
+FrfResult harmonicBalanceFrf(const Model& model, const StaticResult& statics,
+                             const FrfOptions& options, const Progress& progress = {});
 
 /// Dispatches on options.method.
 FrfResult computeFrf(const Model& model, const StaticResult& statics, const FrfOptions& options,

@@ -42,6 +42,12 @@ FrfResult linearFrf(const Model& model, const StaticResult& statics, const FrfOp
     const double K = statics.operatingPoint->stiffness;
     const double A = statics.operatingPoint->inertia;
     const double c = model.design().viscousDamping;
+    const Excitation& ex = model.design().excitation;
+    const bool force = ex.kind == ExcitationKind::Force;
+    const double Y = options.amplitude > 0 ? options.amplitude : ex.amplitude;
+    const double F0 = options.force > 0 ? options.force : ex.force;
+    // The force transmissibility |K + icω|/|K − Aω² + icω| equals the base one; only the
+    // stroke differs: |Z| = A ω² Y/|…| (base) or F0/|…| (force).
     // Dimensional form T² = (K² + (cω)²)/((K − Aω²)² + (cω)²): identical to the r, ζ form but
     // also defined for a quartic (K = 0) well, where ζ and r are infinite.
     for (double f : r.up.frequencyHz) {
@@ -51,6 +57,9 @@ FrfResult linearFrf(const Model& model, const StaticResult& statics, const FrfOp
         const double T = den > 0 ? std::sqrt((K * K + cw * cw) / den)
                                  : std::numeric_limits<double>::infinity();
         r.up.transmissibility.push_back(T);
+        const double drive = force ? F0 : A * w * w * Y;
+        r.up.responseAmplitude.push_back(den > 0 ? drive / std::sqrt(den)
+                                                 : std::numeric_limits<double>::infinity());
         // A linear steady state is a pure sine: the peak-to-peak ratio equals T.
         r.up.peakToPeak.push_back(T);
         r.up.converged.push_back(true);
@@ -84,14 +93,9 @@ FrfResult computeFrf(const Model& model, const StaticResult& statics, const FrfO
     case FrfMethod::Time:
         return timeFrf(model, statics, options, progress);
     case FrfMethod::HarmonicBalance:
-        break;
+        return harmonicBalanceFrf(model, statics, options, progress);
     }
-    FrfResult r;
-    r.method = FrfMethod::HarmonicBalance;
-    r.hasUp = false;
-    r.status = "not available";
-    r.reason = "harmonic balance is not implemented yet";
-    return r;
+    return linearFrf(model, statics, options);
 }
 
 const char* toString(FrfMethod m) {

@@ -43,6 +43,7 @@ enum class Outcome { Converged, NotConverged, Escaped, Cancelled, Timeout, Faile
 struct PointResult {
     Outcome outcome = Outcome::Failed;
     double transmissibility = 0;
+    double responseAmplitude = 0;
     double peakToPeak = 0;
     double escapeQ = 0;
     std::string failure;
@@ -50,15 +51,15 @@ struct PointResult {
     long steps = 0;
 };
 
-/// A z'' + c z' + F(q_op + z) − F(q_op) = A Y ω² sin ωt.
+/// A z'' + c z' + F(q_op + z) − F(q_op) = P sin ωt, P = A Y ω² (base) or F0 (force).
 struct Forced {
     const Model* model;
     const detail::WellBounds* bounds;
-    double qOp, fOp, A, c, Y, w;
+    double qOp, fOp, A, c, P, w;
     void operator()(const State& s, State& d, double t) const {
         const double f = detail::forceExtended(*model, *bounds, qOp + s[0]) - fOp;
         d[0] = s[1];
-        d[1] = (A * Y * w * w * std::sin(w * t) - c * s[1] - f) / A;
+        d[1] = (P * std::sin(w * t) - c * s[1] - f) / A;
     }
 };
 
@@ -80,9 +81,15 @@ public:
         : m_model(&model), m_bounds(detail::wellBounds(model, statics)),
           m_qOp(statics.operatingPoint->q), m_A(statics.operatingPoint->inertia),
           m_c(model.design().viscousDamping),
-          m_Y(options.amplitude > 0 ? options.amplitude : model.design().excitation.amplitude),
+          m_force(model.design().excitation.kind == ExcitationKind::Force),
+          m_Y(m_force ? 0.0
+                      : options.amplitude > 0 ? options.amplitude
+                                              : model.design().excitation.amplitude),
+          m_F0(options.force > 0 ? options.force : model.design().excitation.force),
           m_options(options), m_progress(progress), m_deadline(deadline) {
         m_fOp = model.eval(Group::Total, m_qOp).F;
+        // The length that scales tolerances: Y, or the static deflection F0/K of the force.
+        m_L = m_force ? m_F0 / model.stiffnessScale() : m_Y;
         for (int j = 0; j < kSamplesPerPeriod; ++j) {
             const double ph = 2 * std::numbers::pi * j / kSamplesPerPeriod;
             m_cos[static_cast<std::size_t>(j)] = std::cos(ph);
@@ -91,13 +98,17 @@ public:
     }
 
     double amplitude() const { return m_Y; }
+    /// The drive P of A z'' + c z' + f(z) = P sin ωt.
+    double drive(double w) const { return m_force ? m_F0 : m_A * w * w * m_Y; }
+    /// The amplitude the transmissibility is relative to: Y or F0.
+    double reference() const { return m_force ? m_F0 : m_Y; }
 
     /// The linear steady state at f (relative coordinate, at t = 0): a start with little
     /// transient for the first frequency of a sweep.
     State linearStart(double f, double K) const {
         const double w = 2 * std::numbers::pi * f;
         const std::complex<double> Z =
-            m_A * w * w * m_Y / std::complex<double>(K - m_A * w * w, m_c * w);
+            drive(w) / std::complex<double>(K - m_A * w * w, m_c * w);
         if (!std::isfinite(Z.real()) || !std::isfinite(Z.imag()))
             return {0.0, 0.0};
         State s{Z.imag(), w * Z.real()};
@@ -115,11 +126,11 @@ public:
         const double w = 2 * std::numbers::pi * f;
         State s{carried[0], carried[1] - m_Y * w}; // relative: z' = x' − Yω cos 0
         const double P = 1.0 / f;
-        const Forced sys{m_model, &m_bounds, m_qOp, m_fOp, m_A, m_c, m_Y, w};
-        auto stepper = odeint::make_dense_output(m_options.odeAbsTol * m_Y, m_options.odeRelTol,
+        const Forced sys{m_model, &m_bounds, m_qOp, m_fOp, m_A, m_c, drive(w), w};
+        auto stepper = odeint::make_dense_output(m_options.odeAbsTol * m_L, m_options.odeRelTol,
                                                  odeint::runge_kutta_dopri5<State>());
         stepper.initialize(s, 0.0, P / 50);
-        std::array<double, kSamplesPerPeriod> x{};
+        std::array<double, kSamplesPerPeriod> x{}, zs{};
         State tmp{};
         double prevAmp = -1;
         int calm = 0;
@@ -155,26 +166,36 @@ public:
                     stepper.calc_state(tj, tmp);
                     if (j == kSamplesPerPeriod) // the period's end: where the next f starts
                         carried = {tmp[0], tmp[1] + m_Y * w};
-                    else
-                        x[static_cast<std::size_t>(j)] =
-                            tmp[0] + m_Y * m_sin[static_cast<std::size_t>(j)];
+                    else {
+                        const auto u = static_cast<std::size_t>(j);
+                        zs[u] = tmp[0];
+                        // Base: absolute displacement x = z + y. Force: the force to the
+                        // ground F(q) − F(q_op) + c z'.
+                        x[u] = m_force ? detail::forceExtended(*m_model, m_bounds, m_qOp + tmp[0]) -
+                                             m_fOp + m_c * tmp[1]
+                                       : tmp[0] + m_Y * m_sin[u];
+                    }
                 }
                 // Fourier coefficients of x = z + y over this whole period.
-                double a = 0, b = 0;
+                double a = 0, b = 0, az = 0, bz = 0;
                 int imax = 0, imin = 0;
                 for (int j = 0; j < kSamplesPerPeriod; ++j) {
                     const auto u = static_cast<std::size_t>(j);
                     a += x[u] * m_cos[u];
                     b += x[u] * m_sin[u];
+                    az += zs[u] * m_cos[u];
+                    bz += zs[u] * m_sin[u];
                     if (x[u] > x[static_cast<std::size_t>(imax)])
                         imax = j;
                     if (x[u] < x[static_cast<std::size_t>(imin)])
                         imin = j;
                 }
                 const double amp = 2.0 / kSamplesPerPeriod * std::hypot(a, b);
-                r.transmissibility = amp / m_Y;
-                r.peakToPeak = (refinedExtremum(x, imax) - refinedExtremum(x, imin)) / (2 * m_Y);
-                const double floor = 1e-12 * m_Y; // an (almost) zero response is steady too
+                const double ref = reference();
+                r.transmissibility = amp / ref;
+                r.responseAmplitude = 2.0 / kSamplesPerPeriod * std::hypot(az, bz);
+                r.peakToPeak = (refinedExtremum(x, imax) - refinedExtremum(x, imin)) / (2 * ref);
+                const double floor = 1e-12 * ref; // an (almost) zero response is steady too
                 if (k > 0 && std::abs(amp - prevAmp) <= m_options.steadyTol * amp + floor)
                     ++calm;
                 else
@@ -201,7 +222,9 @@ public:
 private:
     const Model* m_model;
     detail::WellBounds m_bounds;
-    double m_qOp, m_fOp = 0, m_A, m_c, m_Y;
+    double m_qOp, m_fOp = 0, m_A, m_c;
+    bool m_force;
+    double m_Y, m_F0, m_L = 1;
     FrfOptions m_options;
     Progress m_progress;
     Clock::time_point m_deadline;
@@ -251,6 +274,7 @@ Sweep runSweep(const Integrator& integ, const std::vector<double>& f, double K,
         }
         sw.branch.frequencyHz.push_back(fi);
         sw.branch.transmissibility.push_back(p.transmissibility);
+        sw.branch.responseAmplitude.push_back(p.responseAmplitude);
         sw.branch.peakToPeak.push_back(p.peakToPeak);
         sw.branch.converged.push_back(p.outcome == Outcome::Converged);
         sw.states.push_back(s);
@@ -264,6 +288,8 @@ struct Jump {
     bool down = false;         ///< T falls across it (in sweep order): off the resonant branch
     double lastOnBranchT = 0;  ///< T just before it, on the branch the sweep came along
     double lastOnBranchHz = 0;
+    double lastOnBranchZ = 0, lastOnBranchP2P = 0; ///< stroke and peak-to-peak ratio there
+    bool converged = true;
 };
 
 /// Bisection on frequency between sweep points i and i+1, continuing from the state before
@@ -274,6 +300,8 @@ std::optional<Jump> refineJump(const Integrator& integ, const Sweep& sw, std::si
     double tFrom = sw.branch.transmissibility[i], tTo = sw.branch.transmissibility[i + 1];
     const double gap0 = std::abs(std::log(tTo / tFrom));
     State s = sw.states[i];
+    double zFrom = sw.branch.responseAmplitude[i], pFrom = sw.branch.peakToPeak[i];
+    bool cFrom = sw.branch.converged[i];
     while (std::abs(to / from - 1) > 1e-3) {
         const double mid = std::sqrt(from * to);
         State trial = s;
@@ -285,6 +313,9 @@ std::optional<Jump> refineJump(const Integrator& integ, const Sweep& sw, std::si
         if (!escaped && std::abs(std::log(tm / tFrom)) < std::abs(std::log(tm / tTo))) {
             from = mid; // still on the branch the sweep came along
             tFrom = tm;
+            zFrom = p.responseAmplitude;
+            pFrom = p.peakToPeak;
+            cFrom = p.outcome == Outcome::Converged;
             s = trial;
         } else {
             to = mid;
@@ -300,6 +331,9 @@ std::optional<Jump> refineJump(const Integrator& integ, const Sweep& sw, std::si
     j.down = tTo < tFrom;
     j.lastOnBranchT = tFrom;
     j.lastOnBranchHz = from;
+    j.lastOnBranchZ = zFrom;
+    j.lastOnBranchP2P = pFrom;
+    j.converged = cFrom;
     return j;
 }
 
@@ -344,10 +378,27 @@ std::vector<Jump> refineAll(const Integrator& integ, const Sweep& sw, const FrfB
     return out;
 }
 
+/// Inserts the jump's last on-branch point into an ascending branch (unless already there).
+void insertPoint(FrfBranch& b, const Jump& j) {
+    if (!j.converged)
+        return;
+    auto& f = b.frequencyHz;
+    const auto at = std::lower_bound(f.begin(), f.end(), j.lastOnBranchHz);
+    if (at != f.end() && *at == j.lastOnBranchHz)
+        return;
+    const auto i = at - f.begin();
+    f.insert(at, j.lastOnBranchHz);
+    b.transmissibility.insert(b.transmissibility.begin() + i, j.lastOnBranchT);
+    b.responseAmplitude.insert(b.responseAmplitude.begin() + i, j.lastOnBranchZ);
+    b.peakToPeak.insert(b.peakToPeak.begin() + i, j.lastOnBranchP2P);
+    b.converged.insert(b.converged.begin() + i, j.converged);
+}
+
 FrfBranch ascending(FrfBranch b) {
     if (b.frequencyHz.size() > 1 && b.frequencyHz.front() > b.frequencyHz.back()) {
         std::reverse(b.frequencyHz.begin(), b.frequencyHz.end());
         std::reverse(b.transmissibility.begin(), b.transmissibility.end());
+        std::reverse(b.responseAmplitude.begin(), b.responseAmplitude.end());
         std::reverse(b.peakToPeak.begin(), b.peakToPeak.end());
         std::reverse(b.converged.begin(), b.converged.end());
     }
@@ -382,8 +433,8 @@ void summarize(FrfResult& r, const std::vector<Jump>& jumps) {
     if (pt < 0)
         return;
     bool onFold = false;
-    for (const Jump& j : jumps)
-        if (j.down && j.lastOnBranchT >= pt) {
+    for (const Jump& j : jumps) // (a bisection point still in its transient is no peak)
+        if (j.down && j.converged && j.lastOnBranchT >= pt) {
             pt = j.lastOnBranchT;
             pf = j.lastOnBranchHz;
             onFold = true;
@@ -490,6 +541,7 @@ FrfResult timeFrf(const Model& model, const StaticResult& statics, const FrfOpti
     }
 
     std::vector<Jump> jumps;
+    std::size_t upJumps = 0; // jumps[0, upJumps) are the up sweep's
     if (r.status != "cancelled" && r.status != "timeout") {
         const FrfBranch* upOther = r.hasDown ? &down.branch : nullptr;
         const FrfBranch* downOther = r.hasUp ? &up.branch : nullptr;
@@ -503,6 +555,7 @@ FrfResult timeFrf(const Model& model, const StaticResult& statics, const FrfOpti
             jd = refineAll(integ, down, downOther);
         }
         jumps = ju;
+        upJumps = ju.size();
         jumps.insert(jumps.end(), jd.begin(), jd.end());
         if (progress.cancelled()) {
             r.status = "cancelled";
@@ -515,6 +568,10 @@ FrfResult timeFrf(const Model& model, const StaticResult& statics, const FrfOpti
     r.down = ascending(std::move(down.branch));
     if (r.status == "cancelled")
         return r;
+    // The last point on the branch before each jump goes into the arrays: it is the summary's
+    // peak when the peak sits on the fold, and the plot and the CLI arrays must show it too.
+    for (std::size_t k = 0; k < jumps.size(); ++k)
+        insertPoint(k < upJumps ? r.up : r.down, jumps[k]);
 
     // One jump of each kind: the largest one (by the gap it leaves) if several were found.
     for (const Jump& j : jumps) {

@@ -59,11 +59,16 @@ struct Recenter {
     bool operator==(const Recenter&) const = default;
 };
 
+/// `excitation.kind`: base displacement or a force on the payload (SPEC §1.3).
+enum class ExcitationKind { Base, Force };
+
 struct Excitation {
-    double amplitude = 0.002;  ///< base amplitude Y, q units
+    double amplitude = 0.002;  ///< base amplitude Y, q units (kind Base)
     double fMin = 0.2;         ///< Hz
     double fMax = 20.0;        ///< Hz
     int points = 200;
+    ExcitationKind kind = ExcitationKind::Base;
+    double force = 0.0;        ///< force amplitude F0, N or N·m (kind Force); 0: not given
     bool operator==(const Excitation&) const = default;
 };
 

@@ -58,8 +58,12 @@ void validateDesignValues(const Design& d) {
                                                  fmt(d.operatingPoint));
     const auto& x = d.excitation;
     requireFinite(x.amplitude, "excitation.amplitude");
-    if (!(x.amplitude > 0))
+    if (x.kind == ExcitationKind::Base && !(x.amplitude > 0))
         throw DesignError("excitation.amplitude", "must be positive, got " + fmt(x.amplitude));
+    requireFinite(x.force, "excitation.force");
+    if (x.kind == ExcitationKind::Force && !(x.force > 0))
+        throw DesignError("excitation.force",
+                          "must be positive for a force excitation, got " + fmt(x.force));
     requireFinite(x.fMin, "excitation.f_min");
     requireFinite(x.fMax, "excitation.f_max");
     if (!(x.fMin > 0))

@@ -117,6 +117,8 @@ double* locate(Design& d, const std::string& path, ElementData** owner, std::str
             return &d.viscousDamping;
         if (a == "excitation" && b == "amplitude")
             return &d.excitation.amplitude;
+        if (a == "excitation" && b == "force")
+            return &d.excitation.force;
         if (a == "excitation" && b == "f_min")
             return &d.excitation.fMin;
         if (a == "excitation" && b == "f_max")

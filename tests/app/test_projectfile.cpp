@@ -130,6 +130,8 @@ private slots:
         row("bad-range-excludes-operating-point.isolab", "operating_point", "inside range");
         row("bad-wrong-format.isolab", "format", "not an Isolab project");
         row("bad-newer-version.isolab", "version", "newer than this program");
+        row("bad-excitation-kind.isolab", "excitation.kind", "expected one of base, force");
+        row("bad-force-missing.isolab", "excitation.force", "must be positive for a force excitation");
         row("bad-balance-not-allowed.isolab", "original[0].stiffness", "\"balance\" is not allowed");
         row("bad-range-reversed.isolab", "range", "min < max");
         row("bad-range-one-value.isolab", "range", "expected [min, max]");
@@ -225,6 +227,24 @@ private slots:
         spec.original[0].name = now.design.original[0].name;
         spec.added[0].name = now.design.added[0].name;
         QVERIFY(spec == now.design);
+    }
+
+    void forceExcitationIsVersionTwoOnlyWhenUsed() {
+        // excitation.kind/force make a file version 2; without them it stays version 1.
+        ProjectDocument doc = ProjectFile::read("example:machine-mount");
+        QCOMPARE(doc.design.excitation.kind, ExcitationKind::Force);
+        QCOMPARE(doc.design.excitation.force, 50.0);
+        QVERIFY(doc.warnings.isEmpty());
+        QByteArray out = ProjectFile::toJson(doc);
+        QVERIFY(out.contains("\"version\": 2"));
+        QVERIFY(out.contains("\"kind\": \"force\", \"force\": 50"));
+        doc.design.excitation.kind = ExcitationKind::Base;
+        doc.design.excitation.force = 0;
+        out = ProjectFile::toJson(doc);
+        QVERIFY(out.contains("\"version\": 1"));
+        QVERIFY(!out.contains("\"kind\""));
+        // A version-1 file reads without a migration note.
+        QVERIFY(ProjectFile::fromJson(out, "v1").warnings.isEmpty());
     }
 
     void forceTableFromCsvKeepsThePath() {

@@ -43,7 +43,8 @@ const QStringList kExamples = {"driver-seat",        "negative-stiffness-vertica
                                "anti-vibration-table", "series-negative-stiffness",
                                "horizontal-pendulum", "horizontal-zero-length",
                                "lacoste",            "air-spring",
-                               "euler-spring",       "carrella-qzs"};
+                               "euler-spring",       "carrella-qzs",
+                               "machine-mount"};
 
 #define VERIFY_RUN(r, expected)                                                                   \
     QVERIFY2((r).code == (expected),                                                              \
@@ -54,7 +55,7 @@ const QStringList kExamples = {"driver-seat",        "negative-stiffness-vertica
 class TestCliCommands : public QObject {
     Q_OBJECT
 private slots:
-    void examplesListsAllTen() {
+    void examplesListsAll() {
         const Result r = run({"examples"});
         VERIFY_RUN(r, 0);
         const QStringList lines = r.out.split('\n', Qt::SkipEmptyParts);
@@ -140,6 +141,7 @@ private slots:
         QTest::newRow("air-spring") << "air-spring" << 0.90 << 0.005;
         QTest::newRow("euler-spring") << "euler-spring" << 0.976 << 0.005;
         QTest::newRow("carrella-qzs") << "carrella-qzs" << 0.356 << 0.002;
+        QTest::newRow("machine-mount") << "machine-mount" << 2.05 << 0.005;
     }
     void exampleHeadlines() {
         QFETCH(QString, name);
@@ -288,6 +290,49 @@ private slots:
         QVERIFY(!o.contains("down"));
         QCOMPARE(o["up"].toObject()["transmissibility"].toArray().size(), 3);
         QVERIFY(o.contains("jump_down_hz"));
+    }
+
+    void frfHarmonicBalance() {
+        Result r = run({"frf", "example:carrella-qzs", "--method", "hb", "--json"});
+        VERIFY_RUN(r, 0);
+        const QJsonObject o = r.json();
+        for (const char* k : {"frequency_hz", "transmissibility", "response_amplitude", "stable",
+                              "folds", "harmonics", "truncation", "jump_down_hz", "jump_up_hz",
+                              "peak_frequency_hz", "peak_transmissibility", "isolation_onset_hz",
+                              "status"})
+            QVERIFY2(o.contains(k), k);
+        QCOMPARE(o["status"].toString(), QString("ok"));
+        QCOMPARE(o["harmonics"].toInt(), 7);
+        const int n = static_cast<int>(o["frequency_hz"].toArray().size());
+        QVERIFY(n > 100);
+        QCOMPARE(o["stable"].toArray().size(), n);
+        QCOMPARE(o["response_amplitude"].toArray().size(), n);
+        const QJsonArray folds = o["folds"].toArray();
+        QCOMPARE(folds.size(), 2);
+        QCOMPARE(folds[0].toObject()["kind"].toString(), QString("jump_down"));
+        QCOMPARE(folds[1].toObject()["kind"].toString(), QString("jump_up"));
+        QCOMPARE(o["jump_down_hz"].toDouble(), folds[0].toObject()["frequency_hz"].toDouble());
+        // The README's ≈0.57/0.47 Hz.
+        QVERIFY(std::abs(o["jump_down_hz"].toDouble() - 0.57) < 0.02);
+        QVERIFY(std::abs(o["jump_up_hz"].toDouble() - 0.47) < 0.02);
+        QVERIFY(o["truncation"].toDouble() < 1e-3);
+        QVERIFY(!r.out.contains("nan", Qt::CaseInsensitive));
+        // The text table marks the middle branch.
+        r = run({"frf", "example:carrella-qzs", "--method", "hb", "--harmonics", "3"});
+        VERIFY_RUN(r, 0);
+        QVERIFY(r.out.contains("UNSTABLE"));
+        QVERIFY(r.out.contains("3 harmonics"));
+        r = run({"frf", "example:carrella-qzs", "--method", "hb", "--harmonics", "0"});
+        VERIFY_RUN(r, 2);
+        r = run({"frf", "--help"});
+        QVERIFY(r.out.contains("isolas") && r.out.contains("not searched for"));
+        // Force excitation: every method.
+        for (const char* m : {"linear", "time", "hb"}) {
+            r = run({"frf", "example:machine-mount", "--method", m, "--json", "--frequencies",
+                     "1,2,5,10"});
+            VERIFY_RUN(r, 0);
+            QVERIFY2(r.out.contains("response_amplitude"), m);
+        }
     }
 
     void freeResponse() {

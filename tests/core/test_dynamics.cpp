@@ -225,12 +225,28 @@ private slots:
         QCOMPARE(QString::fromStdString(freeResponse(m, s, 0.01).status), QString("unstable"));
     }
 
-    void harmonicBalanceNotAvailable() {
-        const Model m = Model::build(linearDesign());
+    void forceExcitationTimeDomainEqualsClosedForm() {
+        // Force transmissibility |K + icω|/|K − Aω² + icω| and stroke F0/|K − Aω² + icω|.
+        Design d = linearDesign();
+        d.excitation.kind = ExcitationKind::Force;
+        d.excitation.force = 20;
+        const Model m = Model::build(d);
         FrfOptions o;
-        o.method = FrfMethod::HarmonicBalance;
-        QCOMPARE(QString::fromStdString(computeFrf(m, handStatics(m), o).status),
-                 QString("not available"));
+        o.method = FrfMethod::Time;
+        o.frequenciesHz = {0.5, 3.18, 10};
+        const FrfResult r = computeFrf(m, handStatics(m), o);
+        QCOMPARE(QString::fromStdString(r.status), QString("ok"));
+        const double K = 4000, A = 10, c = d.viscousDamping;
+        for (const FrfBranch* b : {&r.up, &r.down})
+            for (std::size_t i = 0; i < b->frequencyHz.size(); ++i) {
+                const double w = 2 * kPi * b->frequencyHz[i];
+                const double den = std::hypot(K - A * w * w, c * w);
+                QVERIFY(std::abs(b->transmissibility[i] / (std::hypot(K, c * w) / den) - 1) < 1e-4);
+                QVERIFY(std::abs(b->responseAmplitude[i] / (20 / den) - 1) < 1e-4);
+            }
+        const FrfResult lin = linearFrf(m, handStatics(m), o);
+        QVERIFY(std::abs(lin.up.responseAmplitude[1] -
+                         20 / std::hypot(K - A * std::pow(2 * kPi * 3.18, 2), c * 2 * kPi * 3.18)) < 1e-12);
     }
 
     void pendulumFreePeriod() {

@@ -1,0 +1,481 @@
+// Harmonic balance with pseudo-arc-length continuation (SPEC §1.4).
+//
+// The branch starts from the linear solution at f_min (corrected by Newton) and is followed in
+// the scaled space (x, μ) of HbSystem: tangent predictor, Newton corrector on the hyperplane
+// normal to the tangent, step grown after easy corrections and halved after failures or sharp
+// turns. One unit of μ is one step of the design's log frequency grid and one unit of x is the
+// excitation's length scale, so the maximum step keeps the points about as dense as the grid.
+// A fold is a sign change of the tangent's μ component; it is refined by regula falsi on the
+// arc length between the two points around it. Stability: Floquet multipliers of every point.
+#include "analysis/HarmonicBalance.hpp"
+#include "analysis/HbSystem.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+
+namespace isolab {
+namespace {
+
+using Vec = Eigen::VectorXd;
+using Mat = Eigen::MatrixXd;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kTwoPi = 2 * std::numbers::pi;
+constexpr int kMaxNewton = 12;
+constexpr double kDsMax = 1.0, kDsMin = 1e-7, kDsStart = 0.25;
+constexpr double kMaxTurn = 0.25; // rad between consecutive tangents
+constexpr int kMaxPoints = 20000;
+constexpr double kStableTol = 1e-6; // |μ| ≤ 1 + this: stable (an undamped orbit sits on the circle)
+
+std::string hz(double f) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.5g Hz", f);
+    return buf;
+}
+
+class Tracer {
+public:
+    explicit Tracer(const detail::HbSystem& sys) : m_sys(sys), m_N(sys.unknowns()) {}
+
+    /// Newton on R(y) = 0 with t·(y − y0) = s; `its` the iterations used.
+    bool correct(Vec& y, const Vec& t, const Vec& y0, double s, int& its) const {
+        Vec r;
+        Mat J, aug(m_N + 1, m_N + 1);
+        Vec rhs(m_N + 1);
+        for (its = 1; its <= kMaxNewton; ++its) {
+            if (!m_sys.residual(y, r, &J))
+                return false;
+            aug.topRows(m_N) = J;
+            aug.row(m_N) = t.transpose();
+            rhs.head(m_N) = -r;
+            rhs[m_N] = -(t.dot(y - y0) - s);
+            const Vec d = aug.partialPivLu().solve(rhs);
+            if (!d.allFinite())
+                return false;
+            y += d;
+            const double size = std::max(1.0, y.head(m_N).lpNorm<Eigen::Infinity>());
+            if (d.lpNorm<Eigen::Infinity>() < 1e-11 * size)
+                return m_sys.residual(y, r, nullptr) &&
+                       r.lpNorm<Eigen::Infinity>() < 1e-8 * size;
+        }
+        return false;
+    }
+
+    /// Newton at fixed μ = y[N].
+    bool correctAt(Vec& y, double mu) const {
+        Vec e = Vec::Zero(m_N + 1);
+        e[m_N] = 1;
+        y[m_N] = mu;
+        int its = 0;
+        return correct(y, e, y, 0.0, its);
+    }
+
+    /// Unit tangent of the branch at y, oriented like `prev`.
+    bool tangent(const Vec& y, const Vec& prev, Vec& t) const {
+        Vec r;
+        Mat J;
+        if (!m_sys.residual(y, r, &J))
+            return false;
+        Mat aug(m_N + 1, m_N + 1);
+        aug.topRows(m_N) = J;
+        aug.row(m_N) = prev.transpose();
+        Vec rhs = Vec::Zero(m_N + 1);
+        rhs[m_N] = 1;
+        t = aug.partialPivLu().solve(rhs);
+        const double n = t.norm();
+        if (!(n > 0) || !t.allFinite())
+            return false;
+        t /= n;
+        if (t.dot(prev) < 0)
+            t = -t;
+        return true;
+    }
+
+private:
+    const detail::HbSystem& m_sys;
+    int m_N;
+};
+
+struct FoldSeed {
+    Vec y, t;
+    std::size_t before = 0; ///< index of the point before the fold
+};
+
+} // namespace
+
+std::array<double, 2> hbState(const HbPoint& p, double t) {
+    const double w = kTwoPi * p.frequencyHz;
+    const auto& c = p.coefficients;
+    double z = c.empty() ? 0.0 : c[0], v = 0;
+    for (std::size_t k = 1; 2 * k < c.size(); ++k) {
+        const double kw = static_cast<double>(k) * w;
+        z += c[2 * k - 1] * std::cos(kw * t) + c[2 * k] * std::sin(kw * t);
+        v += kw * (-c[2 * k - 1] * std::sin(kw * t) + c[2 * k] * std::cos(kw * t));
+    }
+    return {z, v};
+}
+
+HbBranch traceHarmonicBalance(const Model& model, const StaticResult& statics,
+                              const FrfOptions& options, const Progress& progress) {
+    HbBranch out;
+    out.harmonics = std::clamp(options.harmonics, 1, 64);
+    if (!statics.operatingPoint) {
+        out.status = "unstable";
+        out.reason = statics.operatingPointReason.empty() ? "no stable operating point"
+                                                          : statics.operatingPointReason;
+        return out;
+    }
+    const Design& d = model.design();
+    double fMin = d.excitation.fMin, fMax = d.excitation.fMax;
+    int points = d.excitation.points;
+    if (!options.frequenciesHz.empty()) {
+        const auto [lo, hi] =
+            std::minmax_element(options.frequenciesHz.begin(), options.frequenciesHz.end());
+        fMin = *lo;
+        fMax = *hi;
+        points = static_cast<int>(options.frequenciesHz.size());
+    }
+    if (!(fMin > 0) || !(fMax > fMin)) {
+        out.status = "not_converged";
+        out.reason = "harmonic balance needs a frequency range f_min < f_max";
+        return out;
+    }
+    const bool force = d.excitation.kind == ExcitationKind::Force;
+    const double drive = force ? (options.force > 0 ? options.force : d.excitation.force)
+                               : (options.amplitude > 0 ? options.amplitude : d.excitation.amplitude);
+    const double logStep = std::log(fMax / fMin) / std::max(1, points - 1);
+    const double fRef = statics.operatingPoint->fnHz > 0 ? statics.operatingPoint->fnHz
+                                                         : std::sqrt(fMin * fMax);
+    const detail::HbSystem sys(model, statics, out.harmonics, force, drive, fRef, logStep);
+    const Tracer tr(sys);
+    const int N = sys.unknowns();
+    const double L = sys.length();
+    const double muMin = sys.mu(kTwoPi * fMin), muMax = sys.mu(kTwoPi * fMax);
+    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                             std::chrono::duration<double>(options.maxWallSeconds));
+
+    auto makePoint = [&](const Vec& y, double arc) {
+        HbPoint p;
+        p.frequencyHz = sys.omega(y[N]) / kTwoPi;
+        p.coefficients.resize(static_cast<std::size_t>(N));
+        for (int i = 0; i < N; ++i)
+            p.coefficients[static_cast<std::size_t>(i)] = L * y[i];
+        sys.outputs(y, p.transmissibility, p.responseAmplitude);
+        p.multipliers = sys.floquet(y);
+        p.stable = std::abs(p.multipliers[0]) <= 1 + kStableTol &&
+                   std::abs(p.multipliers[1]) <= 1 + kStableTol;
+        p.arcLength = arc;
+        out.truncation = std::max(out.truncation, sys.truncation(y));
+        return p;
+    };
+    auto escapedAt = [&](double q, double f) {
+        out.status = "escaped";
+        out.reason = "the orbit " + std::string(sys.bounds().what(q) == "escaped the well"
+                                                    ? "escaped the well"
+                                                    : "left the design range") +
+                     " at " + hz(f);
+    };
+
+    Vec y(N + 1);
+    y.head(N) = sys.linearSolution(kTwoPi * fMin);
+    if (!tr.correctAt(y, muMin)) {
+        out.status = "not_converged";
+        out.reason = "no harmonic-balance solution at f_min = " + hz(fMin);
+        return out;
+    }
+    double where = 0;
+    if (!sys.inside(y, where)) {
+        escapedAt(where, fMin);
+        return out;
+    }
+    Vec t, e = Vec::Zero(N + 1);
+    e[N] = 1;
+    if (!tr.tangent(y, e, t)) {
+        out.status = "not_converged";
+        out.reason = "singular harmonic-balance equations at f_min";
+        return out;
+    }
+    double arc = 0;
+    out.points.push_back(makePoint(y, arc));
+    std::vector<FoldSeed> folds;
+    double ds = kDsStart;
+    double progressed = 0;
+
+    // Regula falsi (Illinois) on s ∈ (0, s1) for the zero of the tangent's μ component.
+    auto refineFold = [&](const Vec& y0, const Vec& t0, double s1, const Vec& y1,
+                          const Vec& t1) -> FoldSeed {
+        double a = 0, b = s1, ga = t0[N], gb = t1[N];
+        Vec ya = y0, yb = y1, ta = t0, tb = t1;
+        int side = 0;
+        for (int it = 0; it < 80 && b - a > 1e-12 * s1; ++it) {
+            const double s = (a * gb - b * ga) / (gb - ga);
+            Vec ys = ya + (yb - ya) * ((s - a) / (b - a));
+            Vec ts;
+            int its = 0;
+            if (!tr.correct(ys, t0, y0, s, its) || !tr.tangent(ys, t0, ts))
+                break;
+            const double gs = ts[N];
+            if ((gs > 0) == (gb > 0)) {
+                b = s;
+                gb = gs;
+                yb = ys;
+                tb = ts;
+                if (side == -1)
+                    ga /= 2;
+                side = -1;
+            } else {
+                a = s;
+                ga = gs;
+                ya = ys;
+                ta = ts;
+                if (side == 1)
+                    gb /= 2;
+                side = 1;
+            }
+            if (std::abs(gs) < 1e-13)
+                break;
+        }
+        FoldSeed f;
+        const bool useA = std::abs(ta[N]) < std::abs(tb[N]);
+        f.y = useA ? ya : yb;
+        f.t = useA ? ta : tb;
+        return f;
+    };
+
+    bool finished = false;
+    while (!finished) {
+        if (progress.cancelled()) {
+            out.status = "cancelled";
+            out.reason = "cancelled";
+            return out;
+        }
+        if (Clock::now() > deadline) {
+            out.status = "timeout";
+            out.reason = "stopped after " + std::to_string(options.maxWallSeconds) + " s";
+            return out;
+        }
+        if (out.points.size() >= kMaxPoints) {
+            out.status = "not_converged";
+            out.reason = "the continuation took more than " + std::to_string(kMaxPoints) +
+                         " steps (last at " + hz(out.points.back().frequencyHz) + ")";
+            break;
+        }
+        Vec yn = y + ds * t, tn;
+        int its = 0;
+        bool ok = tr.correct(yn, t, y, ds, its) && tr.tangent(yn, t, tn) &&
+                  t.dot(tn) > std::cos(kMaxTurn);
+        if (ok && !sys.inside(yn, where)) {
+            if (ds > 1e-3) {
+                ds /= 2;
+                continue;
+            }
+            escapedAt(where, sys.omega(yn[N]) / kTwoPi);
+            break;
+        }
+        if (!ok) {
+            ds /= 2;
+            if (ds < kDsMin) {
+                out.status = "not_converged";
+                out.reason = "the continuation stalled at " + hz(out.points.back().frequencyHz);
+                break;
+            }
+            continue;
+        }
+        // Leaving the range: the last point exactly at f_max (or back at f_min).
+        const bool past = yn[N] >= muMax, back = yn[N] < muMin;
+        if (past || back) {
+            const double target = past ? muMax : muMin;
+            Vec ye = y + (yn - y) * ((target - y[N]) / (yn[N] - y[N]));
+            if (tr.correctAt(ye, target) && sys.inside(ye, where)) {
+                yn = ye;
+                tr.tangent(yn, t, tn);
+            }
+            if (back)
+                out.reason = "the branch turns back and leaves the range at f_min";
+            finished = true;
+        }
+        if ((t[N] > 0) != (tn[N] > 0)) {
+            FoldSeed f = refineFold(y, t, t.dot(yn - y), yn, tn);
+            f.before = out.points.size() - 1;
+            folds.push_back(std::move(f));
+        }
+        arc += (yn - y).norm();
+        y = yn;
+        t = tn;
+        out.points.push_back(makePoint(y, arc));
+        const HbPoint& p = out.points.back();
+        if ((p.multipliers[0].imag() == 0 && p.multipliers[0].real() < -1 - kStableTol) ||
+            (p.multipliers[1].imag() == 0 && p.multipliers[1].real() < -1 - kStableTol)) {
+            if (out.points.size() < 2 || out.periodDoublingHz.empty() ||
+                out.points[out.points.size() - 2].stable)
+                out.periodDoublingHz.push_back(p.frequencyHz);
+        }
+        progressed = std::max(progressed, (y[N] - muMin) / (muMax - muMin));
+        progress(std::clamp(progressed, 0.0, 1.0));
+        if (its <= 3)
+            ds = std::min(ds * 1.5, kDsMax);
+        else if (its >= 6)
+            ds *= 0.7;
+    }
+
+    // Fold kinds: the fold where the larger-amplitude stable side ends is a jump down.
+    for (const FoldSeed& f : folds) {
+        FrfFold k;
+        k.frequencyHz = sys.omega(f.y[N]) / kTwoPi;
+        sys.outputs(f.y, k.transmissibility, k.responseAmplitude);
+        const double a1 = f.y[1], b1 = f.y[2];
+        const double dAds = (a1 * f.t[1] + b1 * f.t[2]) / std::max(1e-300, std::hypot(a1, b1));
+        const bool muMaxFold = out.points[f.before].frequencyHz <= k.frequencyHz;
+        bool stableBefore = out.points[f.before].stable;
+        const bool stableAfter =
+            f.before + 1 < out.points.size() ? out.points[f.before + 1].stable : !stableBefore;
+        if (stableBefore == stableAfter) // no evidence: the outer branches of an S are stable
+            stableBefore = muMaxFold;
+        k.jumpDown = stableBefore ? dAds < 0 : dAds > 0;
+        k.before = f.before;
+        out.folds.push_back(k);
+    }
+    return out;
+}
+
+FrfResult harmonicBalanceFrf(const Model& model, const StaticResult& statics,
+                             const FrfOptions& options, const Progress& progress) {
+    const HbBranch b = traceHarmonicBalance(model, statics, options, progress);
+    FrfResult r;
+    r.method = FrfMethod::HarmonicBalance;
+    r.hasUp = true;
+    r.hasDown = false;
+    r.harmonics = b.harmonics;
+    r.status = b.status;
+    r.reason = b.reason;
+    r.folds = b.folds;
+    r.periodDoublingHz = b.periodDoublingHz;
+    const auto& P = b.points;
+    for (const HbPoint& p : P) {
+        r.up.frequencyHz.push_back(p.frequencyHz);
+        r.up.transmissibility.push_back(p.transmissibility);
+        r.up.responseAmplitude.push_back(p.responseAmplitude);
+        r.up.converged.push_back(true);
+        r.up.stable.push_back(p.stable);
+    }
+    if (P.empty() || r.status == "cancelled" || r.status == "timeout")
+        return r;
+    r.truncation = b.truncation;
+    FrfSummary& s = r.summary;
+
+    // Jumps: the jump-down fold of largest amplitude, and the jump-up fold next to it.
+    std::optional<std::size_t> down, up;
+    for (std::size_t i = 0; i < b.folds.size(); ++i)
+        if (b.folds[i].jumpDown &&
+            (!down || b.folds[i].responseAmplitude > b.folds[*down].responseAmplitude))
+            down = i;
+    for (std::size_t i = 0; i < b.folds.size(); ++i) {
+        if (b.folds[i].jumpDown)
+            continue;
+        const bool adjacent = down && (i + 1 == *down || i == *down + 1);
+        if (!up || adjacent)
+            up = i;
+        if (adjacent)
+            break;
+    }
+    if (down)
+        s.jumpDownHz = b.folds[*down].frequencyHz;
+    if (up)
+        s.jumpUpHz = b.folds[*up].frequencyHz;
+
+    // Peak over the stable points, the jump-down folds included (their limit).
+    std::optional<std::size_t> best;
+    for (std::size_t i = 0; i < P.size(); ++i)
+        if (P[i].stable && (!best || P[i].transmissibility > P[*best].transmissibility))
+            best = i;
+    double pf = 0, pt = -1;
+    if (best) {
+        pf = P[*best].frequencyHz;
+        pt = P[*best].transmissibility;
+        const std::size_t i = *best;
+        if (i > 0 && i + 1 < P.size() && P[i - 1].stable && P[i + 1].stable) {
+            // Parabola through the three points in arc length: the peak between them.
+            const double s0 = P[i - 1].arcLength, s1 = P[i].arcLength, s2 = P[i + 1].arcLength;
+            const double y0 = P[i - 1].transmissibility, y1 = pt, y2 = P[i + 1].transmissibility;
+            const double d01 = (y1 - y0) / (s1 - s0), d12 = (y2 - y1) / (s2 - s1);
+            const double a = (d12 - d01) / (s2 - s0);
+            if (a < 0) {
+                const double sv = 0.5 * (s0 + s1) - d01 / (2 * a);
+                if (sv > s0 && sv < s2) {
+                    pt = std::max(y1, y1 + d01 * (sv - s1) + a * (sv - s0) * (sv - s1));
+                    const double f0 = P[i - 1].frequencyHz, f2 = P[i + 1].frequencyHz;
+                    const double g01 = (pf - f0) / (s1 - s0), g12 = (f2 - pf) / (s2 - s1);
+                    const double ga = (g12 - g01) / (s2 - s0);
+                    pf = pf + g01 * (sv - s1) + ga * (sv - s0) * (sv - s1);
+                }
+            }
+        }
+    }
+    for (const FrfFold& f : b.folds)
+        if (f.jumpDown && f.transmissibility > pt) {
+            pt = f.transmissibility;
+            pf = f.frequencyHz;
+        }
+    if (pt >= 0) {
+        s.peakFrequencyHz = pf;
+        s.peakTransmissibility = pt;
+    }
+    // A resonant branch still climbing at f_max never turned back inside the range.
+    if (best && *best + 1 == P.size() && P.size() > 1 && !down &&
+        P[P.size() - 2].transmissibility < P.back().transmissibility && r.status == "ok" &&
+        P.back().transmissibility > 1) {
+        r.status = "unbounded";
+        r.reason = "the resonant branch does not turn back below f_max = " +
+                   hz(P.back().frequencyHz);
+    }
+
+    // Isolation onset on the path an upward sweep follows: after a fold at the highest
+    // frequency of its side, the response continues on the stable branch beyond that frequency.
+    struct PathPoint {
+        double f, T;
+        bool afterJump;
+    };
+    std::vector<PathPoint> path;
+    double skipTo = -1;
+    bool jumped = false;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+        for (const FrfFold& f : b.folds)
+            if (f.before + 1 == i && f.frequencyHz > skipTo && P[f.before].frequencyHz <= f.frequencyHz) {
+                skipTo = f.frequencyHz;
+                jumped = true;
+            }
+        if (!P[i].stable || P[i].frequencyHz <= skipTo)
+            continue;
+        path.push_back({P[i].frequencyHz, P[i].transmissibility, jumped});
+        jumped = false;
+    }
+    if (pt >= 0)
+        for (std::size_t j = 1; j < path.size(); ++j) {
+            if (path[j].f <= pf || !(path[j].T < 1 && path[j - 1].T >= 1))
+                continue;
+            double onset;
+            if (path[j].afterJump) {
+                onset = skipTo; // the jump: the largest fold frequency passed so far
+                for (const FrfFold& f : b.folds)
+                    if (f.frequencyHz > path[j - 1].f && f.frequencyHz < path[j].f)
+                        onset = f.frequencyHz;
+            } else {
+                const double u = std::log(path[j - 1].T) / (std::log(path[j - 1].T) - std::log(path[j].T));
+                onset = std::exp(std::log(path[j - 1].f) + u * (std::log(path[j].f) - std::log(path[j - 1].f)));
+            }
+            s.isolationOnsetHz = std::max(onset, pf);
+            break;
+        }
+    if (r.status == "ok" && b.truncation > 1e-3)
+        r.reason = "truncation " + std::to_string(b.truncation) +
+                   " above 1e-3: more harmonics (--harmonics) would change the result";
+    if (r.status == "ok" && !r.periodDoublingHz.empty() && r.reason.empty())
+        r.reason = "period doubling at " + hz(r.periodDoublingHz.front());
+    return r;
+}
+
+} // namespace isolab

@@ -1,0 +1,56 @@
+// Harmonic balance, whole branch with the stability of every point, H = 7, the examples'
+// default grids: carrella-qzs (0.05–20 Hz) and driver-seat (0.2–20 Hz), 200 points each.
+// The designs are those of resources/examples (the bench links the core only).
+#include "analysis/Dynamics.hpp"
+
+#include <benchmark/benchmark.h>
+
+using namespace isolab;
+
+namespace {
+
+Design qzs(double mass, double c, double kv, double ko, double L0, double span,
+           std::array<double, 2> range, double Y, double fMin, double fMax) {
+    Design d;
+    d.payload.mass = mass;
+    ElementData v = defaultElement("linear_spring"); // preload "balance": carries the weight
+    v.numbers["stiffness"] = kv;
+    d.original.push_back(v);
+    ElementData o = defaultElement("oblique_springs");
+    o.numbers = {{"count", 2}, {"stiffness", ko}, {"free_length", L0}, {"span", span}};
+    d.added.push_back(o);
+    d.viscousDamping = c;
+    d.range = range;
+    d.excitation = {Y, fMin, fMax, 200};
+    return d;
+}
+
+void run(benchmark::State& state, const Design& d) {
+    const Model m = Model::build(d);
+    const StaticResult st = analyzeStatics(m);
+    FrfOptions o;
+    o.method = FrfMethod::HarmonicBalance;
+    o.harmonics = 7;
+    std::size_t points = 0, folds = 0;
+    for (auto _ : state) {
+        const FrfResult r = harmonicBalanceFrf(m, st, o);
+        if (r.status != "ok")
+            state.SkipWithError(r.status.c_str());
+        points = r.up.frequencyHz.size();
+        folds = r.folds.size();
+        benchmark::DoNotOptimize(r);
+    }
+    state.counters["points"] = static_cast<double>(points);
+    state.counters["folds"] = static_cast<double>(folds);
+}
+
+void BM_HbCarrellaQzs(benchmark::State& state) {
+    run(state, qzs(20, 10, 10000, 4950, 0.1, 0.05, {-0.05, 0.05}, 0.001, 0.05, 20));
+}
+void BM_HbDriverSeat(benchmark::State& state) {
+    run(state, qzs(80, 60, 9128, 2000, 0.15, 0.0602, {-0.06, 0.06}, 0.002, 0.2, 20));
+}
+BENCHMARK(BM_HbCarrellaQzs)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HbDriverSeat)->Unit(benchmark::kMillisecond);
+
+} // namespace
