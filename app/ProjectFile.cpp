@@ -1,6 +1,7 @@
 #include "ProjectFile.h"
 
 #include "Migrations.h"
+#include "PointsCsv.h"
 #include "model/Catalogue.hpp"
 #include "model/Model.hpp"
 
@@ -386,6 +387,9 @@ public:
     }
 
     void read(QJsonObject root);
+    /// A force table's points: inline pairs, or a string naming a CSV file.
+    std::vector<std::array<double, 2>> points(const QJsonValue& v, const QString& path,
+                                              std::string* file);
 
 private:
     double number(const QJsonValue& v, const QString& path) const {
@@ -449,8 +453,6 @@ private:
 
     ElementData element(const QJsonValue& v, const QString& path);
     std::vector<ElementData> elementList(const QJsonValue& v, const QString& path);
-    std::vector<std::array<double, 2>> points(const QJsonValue& v, const QString& path,
-                                              std::string* file);
     std::vector<std::array<double, 2>> csv(const QString& name, const QString& path);
 
     QString m_source;
@@ -774,6 +776,12 @@ const QStringList kSpecOrder = {"driver-seat",        "negative-stiffness-vertic
 namespace ProjectFile {
 
 int currentVersion() { return Migrations::kCurrentVersion; }
+
+std::vector<std::array<double, 2>> readPointsCsv(const QString& csvPath) {
+    ProjectDocument doc;
+    std::string file;
+    return Reader(csvPath, {}, doc).points(QJsonValue(csvPath), QStringLiteral("points"), &file);
+}
 qint64 maxFileSize() { return kMaxFileSize; }
 
 ProjectDocument fromJson(const QByteArray& json, const QString& sourceName,

@@ -8,6 +8,11 @@
 #   installer/dev.sh fuzz [SECS]  build build-fuzz/ with clang + libFuzzer and fuzz the project
 #                                 file loader for SECS seconds (default 60); crashes are written
 #                                 to build-fuzz/artifacts/ and make the command fail
+# GUI monkey (issue 13):
+#   installer/dev.sh monkey [SECS] build the monkey test and run it for SECS seconds (default
+#                                 600) of seeded random events on the offscreen main window;
+#                                 ISOLAB_MONKEY_SEED picks the seed (default: from the clock,
+#                                 printed). With ISOLAB_MONKEY_ASAN=1 it runs in build-asan/.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/.." && pwd)"
@@ -65,8 +70,27 @@ case "$cmd" in
       -artifact_prefix="$fuzzb/artifacts/" -print_final_stats=1 \
       "$fuzzb/corpus" "$root/resources/examples" "$root/tests/data" "$root/tests/data/malformed"
     ;;
+  monkey)
+    secs="${1:-600}"
+    bash "$here/setup.sh"
+    mbuild="$build"
+    extra=()
+    if [ "${ISOLAB_MONKEY_ASAN:-0}" = "1" ]; then
+      mbuild="${ISOLAB_ASAN_BUILD_DIR:-$root/build-asan}"
+      extra=(-DISOLAB_SANITIZE=ON -DISOLAB_BUILD_BENCH=OFF)
+    fi
+    cmake -S "$root" -B "$mbuild" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "${extra[@]}"
+    cmake --build "$mbuild" --parallel "$(nproc)" --target app_test_monkey
+    seed="${ISOLAB_MONKEY_SEED:-$(date +%s)}"
+    echo "monkey: seed $seed, $secs s (a crash: add the seed to regressionSeeds_data in tests/app/test_monkey.cpp)"
+    ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0}" \
+    LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$here/cmake/lsan.supp:print_suppressions=0}" \
+    UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}" \
+    QT_QPA_PLATFORM=offscreen ISOLAB_MONKEY_SECONDS="$secs" ISOLAB_MONKEY_SEED="$seed" \
+      "$mbuild/tests/app_test_monkey" monkey
+    ;;
   *)
-    echo "usage: installer/dev.sh run [FILE] | test | sanitize | fuzz [SECONDS]" >&2
+    echo "usage: installer/dev.sh run [FILE] | test | sanitize | fuzz [SECONDS] | monkey [SECONDS]" >&2
     exit 2
     ;;
 esac

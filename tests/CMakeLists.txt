@@ -30,3 +30,15 @@ add_test(NAME installer_package
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installer/test_package.sh
                  ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION} ${CMAKE_CPACK_COMMAND})
 set_tests_properties(installer_package PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# Real X events (issue 13): a QtTest binary run by run_x11.sh on its own Xvfb with openbox, the
+# mouse and keyboard driven from outside with xdotool (installer/setup.sh installs all three).
+add_executable(gui-x11_x11_events ${CMAKE_CURRENT_SOURCE_DIR}/gui-x11/x11_events.cpp)
+set_target_properties(gui-x11_x11_events PROPERTIES AUTOMOC ON)
+target_link_libraries(gui-x11_x11_events PRIVATE isolab_app Qt6::Test isolab_warnings)
+target_include_directories(gui-x11_x11_events PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${CMAKE_CURRENT_SOURCE_DIR}/app)
+add_test(NAME gui-x11_x11_events
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui-x11/run_x11.sh
+                 $<TARGET_FILE:gui-x11_x11_events>)
+set_tests_properties(gui-x11_x11_events PROPERTIES TIMEOUT 120)

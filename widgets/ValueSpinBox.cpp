@@ -1,5 +1,6 @@
 #include "ValueSpinBox.h"
 
+#include <QKeyEvent>
 #include <QLineEdit>
 
 #include <cmath>
@@ -37,6 +38,28 @@ QValidator::State ValueSpinBox::validate(QString& text, int&) const {
     bool ok = false;
     t.toDouble(&ok);
     return ok ? QValidator::Acceptable : QValidator::Invalid;
+}
+
+void ValueSpinBox::checkText() {
+    QString text = lineEdit()->text();
+    int pos = 0;
+    if (validate(text, pos) != QValidator::Acceptable) {
+        QString t = text;
+        if (!suffix().isEmpty() && t.endsWith(suffix()))
+            t.chop(suffix().size());
+        emit textRefused(t.trimmed());
+    }
+}
+
+void ValueSpinBox::keyPressEvent(QKeyEvent* event) {
+    if (event->key() == Qt::Key_Return || event->key() == Qt::Key_Enter)
+        checkText();
+    QDoubleSpinBox::keyPressEvent(event);
+}
+
+void ValueSpinBox::focusOutEvent(QFocusEvent* event) {
+    checkText();
+    QDoubleSpinBox::focusOutEvent(event);
 }
 
 void ValueSpinBox::stepBy(int steps) {

@@ -15,6 +15,18 @@ public:
     void stepBy(int steps) override;
     void setSignificantDigits(int n) { m_digits = n; }
 
+signals:
+    /// Editing finished (Enter, focus out) on text that is not a number: the spin box goes
+    /// back to its value, and whoever shows messages can say why.
+    void textRefused(const QString& text);
+
+protected:
+    void keyPressEvent(QKeyEvent* event) override;
+    void focusOutEvent(QFocusEvent* event) override;
+
+private:
+    void checkText();
+
 private:
     int m_digits = 7;
 };

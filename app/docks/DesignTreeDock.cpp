@@ -28,6 +28,17 @@ void dropBalance(ElementData& e) {
         e.numbers[key] = 0.0;
     e.balance.clear();
 }
+// Counts the tree's item handlers on the stack (see requestSync).
+class HandlerScope {
+public:
+    explicit HandlerScope(int& depth) : m_depth(depth) { ++m_depth; }
+    ~HandlerScope() { --m_depth; }
+    HandlerScope(const HandlerScope&) = delete;
+    HandlerScope& operator=(const HandlerScope&) = delete;
+
+private:
+    int& m_depth;
+};
 } // namespace
 
 ElementData* DesignTreeDock::selectedElement(Design& d) const {
@@ -76,6 +87,7 @@ DesignTreeDock::DesignTreeDock(Project* project, QWidget* parent)
     connect(m_tree, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* it) {
         if (m_rebuilding)
             return;
+        const HandlerScope scope(m_handlerDepth);
         DesignSelection s;
         if (it) {
             s.kind = static_cast<DesignSelection::Kind>(it->data(0, kKindRole).toInt());
@@ -92,7 +104,7 @@ DesignTreeDock::DesignTreeDock(Project* project, QWidget* parent)
             &DesignTreeDock::showContextMenu);
     connect(project, &Project::designChanged, this, [this] {
         if (!m_project->isPreviewing())
-            rebuild();
+            requestSync();
     });
     rebuild();
 }
@@ -115,6 +127,59 @@ QMenu* DesignTreeDock::paletteMenu(bool added, QWidget* parent) {
         connect(a, &QAction::triggered, this, [this, added, type] { addElement(added, type); });
     }
     return menu;
+}
+
+void DesignTreeDock::requestSync() {
+    if (m_handlerDepth == 0) {
+        sync();
+        return;
+    }
+    // The check box click that got here is still inside QTreeWidgetItem::setData and the view's
+    // mouse/key handler: deleting its item now is a use after free (issue 13, item 2).
+    if (m_syncQueued)
+        return;
+    m_syncQueued = true;
+    QMetaObject::invokeMethod(
+        this,
+        [this] {
+            if (m_syncQueued)
+                sync();
+        },
+        Qt::QueuedConnection);
+}
+
+void DesignTreeDock::sync() {
+    m_syncQueued = false;
+    if (!updateInPlace())
+        rebuild();
+}
+
+bool DesignTreeDock::updateInPlace() {
+    const Design& d = m_project->committedDesign();
+    if (m_tree->topLevelItemCount() != 4)
+        return false;
+    for (bool added : {false, true}) {
+        const auto& list = added ? d.added : d.original;
+        if (m_tree->topLevelItem(added ? 3 : 2)->childCount() != static_cast<int>(list.size()))
+            return false;
+    }
+    m_rebuilding = true;
+    m_tree->topLevelItem(0)->setText(
+        0, tr("Design: %1").arg(d.title.empty() ? tr("(untitled)") : QString::fromStdString(d.title)));
+    m_tree->topLevelItem(1)->setText(0, tr("Payload %1 kg, damping").arg(d.payload.mass));
+    for (bool added : {false, true}) {
+        const auto& list = added ? d.added : d.original;
+        QTreeWidgetItem* group = m_tree->topLevelItem(added ? 3 : 2);
+        for (std::size_t i = 0; i < list.size(); ++i) {
+            QTreeWidgetItem* it = group->child(static_cast<int>(i));
+            it->setText(0, elementTitle(list[i]));
+            it->setCheckState(0, list[i].enabled ? Qt::Checked : Qt::Unchecked);
+            const ElementType* t = findElementType(list[i].type);
+            it->setToolTip(0, t ? QString::fromStdString(t->description) : QString());
+        }
+    }
+    m_rebuilding = false;
+    return true;
 }
 
 void DesignTreeDock::rebuild() {
@@ -153,6 +218,8 @@ void DesignTreeDock::rebuild() {
 }
 
 void DesignTreeDock::select(const DesignSelection& s) {
+    if (m_syncQueued && m_handlerDepth == 0)
+        sync(); // the item to select may not be in the tree yet
     QTreeWidgetItemIterator it(m_tree);
     for (; *it; ++it) {
         QTreeWidgetItem* item = *it;
@@ -256,6 +323,7 @@ void DesignTreeDock::renameSelected(const QString& name) {
 void DesignTreeDock::onItemChanged(QTreeWidgetItem* item, int) {
     if (m_rebuilding || item->data(0, kKindRole).toInt() != DesignSelection::Element)
         return;
+    const HandlerScope scope(m_handlerDepth);
     const DesignSelection s{DesignSelection::Element, item->data(0, kAddedRole).toBool(),
                             item->data(0, kIndexRole).toInt()};
     const auto& list = s.added ? m_project->committedDesign().added

@@ -42,6 +42,13 @@ signals:
     void selectionChanged(const isolab::DesignSelection& s);
 
 private:
+    /// Brings the tree up to the committed design: in place when only texts and check states
+    /// changed (the items survive), else a rebuild. From inside the tree's own item handlers
+    /// (the view is still using the item that emitted), once they have returned.
+    void requestSync();
+    void sync();
+    /// Updates texts and check states in place; false when the shape differs.
+    bool updateInPlace();
     void rebuild();
     /// The selected element of `d` (a copy of the design being edited), or nullptr.
     ElementData* selectedElement(Design& d) const;
@@ -54,6 +61,8 @@ private:
     QToolBar* m_toolbar;
     DesignSelection m_selection;
     bool m_rebuilding = false;
+    int m_handlerDepth = 0;  ///< > 0 while a handler of the tree's item signals runs
+    bool m_syncQueued = false;
 };
 
 } // namespace isolab

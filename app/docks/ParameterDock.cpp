@@ -2,10 +2,12 @@
 
 #include "Project.h"
 #include "ValueSpinBox.h"
+#include "docks/ForceTableDialog.h"
 #include "model/Catalogue.hpp"
 #include "model/Model.hpp"
 #include "model/ParamPath.hpp"
 
+#include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -13,6 +15,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPushButton>
 #include <QScrollArea>
 #include <QSlider>
 #include <QVBoxLayout>
@@ -32,6 +35,22 @@ QString coordinateName(Coordinate c) {
 QString orientationName(Orientation o) {
     return o == Orientation::Horizontal ? QStringLiteral("horizontal") : QStringLiteral("vertical");
 }
+// The largest magnitude a spin box takes (display units): beyond it a value is refused with the
+// reason instead of being clamped silently.
+constexpr double kMaxDisplay = 1e15;
+
+// Counts the panel's own handlers on the stack: a rebuild asked for meanwhile is deferred, so a
+// widget is never deleted under the signal it is emitting.
+class HandlerScope {
+public:
+    explicit HandlerScope(int& depth) : m_depth(depth) { ++m_depth; }
+    ~HandlerScope() { --m_depth; }
+    HandlerScope(const HandlerScope&) = delete;
+    HandlerScope& operator=(const HandlerScope&) = delete;
+
+private:
+    int& m_depth;
+};
 } // namespace
 
 ParameterDock::ParameterDock(Project* project, QWidget* parent)
@@ -53,6 +72,7 @@ ParameterDock::ParameterDock(Project* project, QWidget* parent)
     m_scroll = new QScrollArea(outer);
     m_scroll->setWidgetResizable(true);
     m_scroll->setFrameShape(QFrame::NoFrame);
+    m_scroll->setFocusPolicy(Qt::NoFocus); // Tab goes to the fields, not to the scroll area
     lay->addWidget(m_scroll, 1);
     lay->addWidget(m_error);
     setWidget(outer);
@@ -62,15 +82,89 @@ ParameterDock::ParameterDock(Project* project, QWidget* parent)
         if (m_project->isPreviewing() || structureKey() == m_structureKey)
             refreshValues();
         else
-            rebuild();
+            requestRebuild();
     });
     rebuild();
 }
 
 void ParameterDock::setSelection(const DesignSelection& s) {
+    if (s == m_selection && structureKey() == m_structureKey) {
+        // The tree re-announces the same selection after every edit: keep the widgets, the
+        // focus and a refusal's message.
+        refreshValues();
+        return;
+    }
     m_selection = s;
     m_error->setVisible(false);
-    rebuild();
+    requestRebuild();
+}
+
+void ParameterDock::requestRebuild() {
+    if (m_handlerDepth == 0) {
+        rebuild();
+        return;
+    }
+    if (m_rebuildQueued)
+        return;
+    m_rebuildQueued = true;
+    QMetaObject::invokeMethod(
+        this,
+        [this] {
+            if (m_rebuildQueued)
+                rebuild();
+        },
+        Qt::QueuedConnection);
+}
+
+QString ParameterDock::boundProblem(const Row& r, double si) const {
+    const double shown = si * r.unit.factor;
+    // "Span (added[0].span)": the label the user sees and the path the file and CLI use.
+    const QString name = QStringLiteral("%1 (%2)").arg(r.label, r.path);
+    const QString value = QString::number(shown, 'g', 6) +
+                          (r.unit.symbol.isEmpty() ? QString() : QStringLiteral(" ") + r.unit.symbol);
+    if (!std::isfinite(si))
+        return tr("%1 must be a finite number").arg(name);
+    if (std::abs(shown) > kMaxDisplay)
+        return tr("%1 = %2 is out of range (at most %3 in magnitude)")
+            .arg(name, value, QString::number(kMaxDisplay, 'g', 3));
+    switch (r.bound) {
+    case Bound::Positive:
+        if (!(si > 0))
+            return tr("%1 must be greater than 0, got %2").arg(name, value);
+        break;
+    case Bound::NonNegative:
+        if (!(si >= 0))
+            return tr("%1 must not be negative, got %2").arg(name, value);
+        break;
+    case Bound::AtLeastOne:
+        if (!(si >= 1))
+            return tr("%1 must be at least 1, got %2").arg(name, value);
+        break;
+    case Bound::Any:
+        break;
+    }
+    return {};
+}
+
+bool ParameterDock::tryEditDesign(const Design& after, const QString& text) {
+    auto builds = [](const Design& d, QString* why) {
+        try {
+            Model::build(d);
+            return true;
+        } catch (const DesignError& e) {
+            if (why)
+                *why = QString::fromStdString(e.what());
+            return false;
+        }
+    };
+    QString why;
+    if (!builds(after, &why) && builds(m_project->committedDesign(), nullptr)) {
+        showError(tr("Refused: %1").arg(why));
+        return false;
+    }
+    showError({});
+    m_project->editDesign(after, text);
+    return true;
 }
 
 QString ParameterDock::errorText() const { return m_error->isVisible() ? m_error->text() : QString(); }
@@ -112,16 +206,24 @@ bool ParameterDock::enter(const QString& path, double displayValue) {
     auto it = m_rows.find(path);
     if (it == m_rows.end())
         return false;
+    const double si = displayValue / it->unit.factor;
+    if (const QString why = boundProblem(*it, si); !why.isEmpty()) {
+        showError(tr("Refused: %1").arg(why));
+        return false;
+    }
     it->spin->setValue(displayValue);
-    commit(path, displayValue / it->unit.factor);
+    commit(path, si);
     return errorText().isEmpty();
 }
 
 void ParameterDock::addNumber(const QString& path, const QString& label,
-                              const units::DisplayUnit& unit, bool log, bool positive,
+                              const units::DisplayUnit& unit, bool log, Bound bound,
                               const QString& tooltip, bool balanceAllowed, bool integer) {
     Row r;
     r.unit = unit;
+    r.label = label;
+    r.path = path;
+    r.bound = bound;
     r.log = log;
     auto* w = new QWidget(m_body);
     auto* h = new QHBoxLayout(w);
@@ -130,7 +232,9 @@ void ParameterDock::addNumber(const QString& path, const QString& label,
     if (integer)
         spin->setSignificantDigits(12);
     r.spin = spin;
-    r.spin->setRange(positive ? 0.0 : -1e15, 1e15);
+    // No range of its own: a value out of bounds is refused with the reason (boundProblem), never
+    // clamped silently.
+    r.spin->setRange(-std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
     r.spin->setKeyboardTracking(false);
     r.spin->setSuffix(unit.symbol.isEmpty() ? QString() : QStringLiteral(" ") + unit.symbol);
     r.spin->setToolTip(tooltip);
@@ -150,11 +254,23 @@ void ParameterDock::addNumber(const QString& path, const QString& label,
     m_form->addRow(l, w);
     m_rows.insert(path, r);
 
+    connect(spin, &ValueSpinBox::textRefused, this, [this, label](const QString& text) {
+        showError(tr("Refused: %1: \"%2\" is not a number").arg(label, text));
+    });
     connect(r.spin, &QDoubleSpinBox::editingFinished, this, [this, path] {
-        const Row& row = m_rows[path];
+        const HandlerScope scope(m_handlerDepth);
+        const auto it = m_rows.constFind(path);
+        if (it == m_rows.constEnd())
+            return; // a row of a panel being replaced
+        const Row& row = *it;
         if (row.balance && row.balance->isChecked())
             return;
         const double si = row.spin->value() / row.unit.factor;
+        if (const QString why = boundProblem(row, si); !why.isEmpty()) {
+            showError(tr("Refused: %1").arg(why));
+            refreshValues();
+            return;
+        }
         double current = std::numeric_limits<double>::quiet_NaN();
         try {
             current = getParameter(m_project->committedDesign(), path.toStdString());
@@ -166,17 +282,28 @@ void ParameterDock::addNumber(const QString& path, const QString& label,
         commit(path, si);
     });
     connect(r.slider, &QSlider::sliderPressed, this, [this, path] {
-        Row& row = m_rows[path];
+        const HandlerScope scope(m_handlerDepth);
+        const auto it = m_rows.find(path);
+        if (it == m_rows.end())
+            return;
+        Row& row = *it;
         row.sliderBase = row.spin->value() / row.unit.factor;
         if (row.log && !(row.sliderBase > 0))
             row.sliderBase = 1.0;
     });
     connect(r.slider, &QSlider::sliderMoved, this, [this, path](int pos) {
-        const Row& row = m_rows[path];
-        m_project->preview({{path, sliderToValue(row, pos)}});
+        const HandlerScope scope(m_handlerDepth);
+        const auto it = m_rows.constFind(path);
+        if (it == m_rows.constEnd())
+            return;
+        m_project->preview({{path, sliderToValue(*it, pos)}});
     });
     connect(r.slider, &QSlider::sliderReleased, this, [this, path] {
-        const Row& row = m_rows[path];
+        const HandlerScope scope(m_handlerDepth);
+        const auto it = m_rows.constFind(path);
+        if (it == m_rows.constEnd())
+            return;
+        const Row& row = *it;
         const double v = sliderToValue(row, row.slider->value());
         QString error;
         if (!m_project->commitPreview({{path, v}}, &error))
@@ -186,6 +313,7 @@ void ParameterDock::addNumber(const QString& path, const QString& label,
     });
     if (r.balance)
         connect(r.balance, &QCheckBox::toggled, this, [this, path](bool on) {
+            const HandlerScope scope(m_handlerDepth);
             QString error;
             if (!m_project->setBalanced(path, on, &error))
                 showError(error);
@@ -193,13 +321,33 @@ void ParameterDock::addNumber(const QString& path, const QString& label,
 }
 
 void ParameterDock::addText(const QString& label, const QString& value,
-                            std::function<void(const QString&)> apply) {
+                            std::function<bool(const QString&)> apply, bool fullWidth) {
     auto* e = new QLineEdit(value, m_body);
-    connect(e, &QLineEdit::editingFinished, this, [e, apply, value] {
-        if (e->text() != value)
-            apply(e->text());
+    e->setObjectName(label);
+    // A long text shows its beginning and, in full, in the tooltip.
+    e->setCursorPosition(0);
+    e->setToolTip(value);
+    m_texts.insert(label, e);
+    connect(e, &QLineEdit::editingFinished, this, [this, e, apply, value] {
+        const HandlerScope scope(m_handlerDepth);
+        if (e->text() == value || e->property("refusedText").toString() == e->text())
+            return;
+        if (apply(e->text())) {
+            e->setStyleSheet({});
+            e->setProperty("refusedText", {});
+        } else {
+            // Refused: the typed text stays for the user to repair; the reason is shown.
+            e->setStyleSheet(QStringLiteral("QLineEdit{background:#ffe0e0;}"));
+            e->setProperty("refusedText", e->text());
+        }
     });
-    m_form->addRow(label + ":", e);
+    if (fullWidth) {
+        // Label above a field as wide as the panel: long names are not clipped.
+        m_form->addRow(new QLabel(label + ":", m_body));
+        m_form->addRow(e);
+    } else {
+        m_form->addRow(label + ":", e);
+    }
 }
 
 void ParameterDock::addChoice(const QString& label, const QStringList& values,
@@ -207,7 +355,10 @@ void ParameterDock::addChoice(const QString& label, const QStringList& values,
     auto* c = new QComboBox(m_body);
     c->addItems(values);
     c->setCurrentText(current);
-    connect(c, &QComboBox::currentTextChanged, this, [apply](const QString& v) { apply(v); });
+    connect(c, &QComboBox::currentTextChanged, this, [this, apply](const QString& v) {
+        const HandlerScope scope(m_handlerDepth);
+        apply(v);
+    });
     m_form->addRow(label + ":", c);
 }
 
@@ -225,7 +376,7 @@ void ParameterDock::addElementRows(const ElementData& e, const QString& path, Co
         if (!p.unit.empty())
             tip += tr(" (stored in %1)").arg(QString::fromStdString(p.unit));
         addNumber(path + "." + QString::fromStdString(p.key), QString::fromStdString(p.label), u,
-                  p.logScale, p.bound != Bound::Any, tip, p.balanceAllowed, p.integer);
+                  p.logScale, p.bound, tip, p.balanceAllowed, p.integer);
     }
     for (const auto& ch : t->choices) {
         QStringList values;
@@ -241,7 +392,8 @@ void ParameterDock::addElementRows(const ElementData& e, const QString& path, Co
                       const int i = path.section('[', 1).section(']', 0, 0).toInt();
                       auto& list = added ? d.added : d.original;
                       list[static_cast<std::size_t>(i)].choices[key.toStdString()] = v.toStdString();
-                      m_project->editDesign(d, tr("Set %1.%2").arg(path, key));
+                      if (!tryEditDesign(d, tr("Set %1.%2").arg(path, key)))
+                          refreshValues();
                   });
     }
     if (t->hasExpression) {
@@ -252,19 +404,37 @@ void ParameterDock::addElementRows(const ElementData& e, const QString& path, Co
                     Design d = m_project->committedDesign();
                     auto& list = added ? d.added : d.original;
                     list[static_cast<std::size_t>(i)].expression = v.toStdString();
-                    m_project->editDesign(d, tr("Edit expression"));
+                    return tryEditDesign(d, tr("Edit expression"));
                 });
         for (const auto& [name, value] : e.constants)
             addNumber(path + ".constants." + QString::fromStdString(name),
-                      QString::fromStdString(name), {}, false, false, tr("Named constant"), false);
+                      QString::fromStdString(name), {}, false, Bound::Any, tr("Named constant"),
+                      false);
     }
-    if (t->hasTable)
-        m_form->addRow(tr("Points:"), new QLabel(tr("%1 measured points%2")
-                                                     .arg(e.points.size())
-                                                     .arg(e.pointsFile.empty()
-                                                              ? QString()
-                                                              : tr(" from %1").arg(QString::fromStdString(e.pointsFile))),
-                                                 m_body));
+    if (t->hasTable) {
+        auto* w = new QWidget(m_body);
+        auto* h = new QHBoxLayout(w);
+        h->setContentsMargins(0, 0, 0, 0);
+        h->addWidget(new QLabel(tr("%1 measured points%2")
+                                    .arg(e.points.size())
+                                    .arg(e.pointsFile.empty()
+                                             ? QString()
+                                             : tr(" from %1").arg(QString::fromStdString(e.pointsFile))),
+                                w),
+                     1);
+        auto* edit = new QPushButton(tr("Edit points…"), w);
+        edit->setObjectName("editPoints");
+        edit->setToolTip(tr("Edit the points in a table or import them from a CSV file"));
+        h->addWidget(edit);
+        m_form->addRow(tr("Points:"), w);
+        connect(edit, &QPushButton::clicked, this, [this, path] {
+            // Parented to the dock, not to the panel's body: a rebuild does not delete it.
+            auto* dlg = new ForceTableDialog(m_project, path, this);
+            dlg->setAttribute(Qt::WA_DeleteOnClose);
+            dlg->setWindowModality(Qt::WindowModal);
+            dlg->open();
+        });
+    }
     for (std::size_t k = 0; k < e.children.size(); ++k) {
         const ElementType* ct = findElementType(e.children[k].type);
         auto* head = new QLabel(tr("<b>Series element %1: %2</b>")
@@ -274,7 +444,7 @@ void ParameterDock::addElementRows(const ElementData& e, const QString& path, Co
         m_form->addRow(head);
         addElementRows(e.children[k], path + QStringLiteral(".elements[%1]").arg(k), c);
     }
-    addNumber(path + ".center", tr("Center"), units::forCoordinate(c), false, false,
+    addNumber(path + ".center", tr("Center"), units::forCoordinate(c), false, Bound::Any,
               tr("The element's own zero: its potential is evaluated at q − center"), false);
 }
 
@@ -310,11 +480,22 @@ QString ParameterDock::structureKey() const {
 }
 
 void ParameterDock::rebuild() {
+    m_rebuildQueued = false;
     m_structureKey = structureKey();
     m_rows.clear();
-    // The old widgets may be the sender of the signal that led here: delete them later.
-    if (QWidget* old = m_scroll->takeWidget())
+    m_texts.clear();
+    // The old widgets must not act any more: taking them out moves the focus, which would fire
+    // their editingFinished on a panel that no longer has their rows.
+    if (QWidget* old = m_scroll->widget()) {
+        const bool hadFocus = old->isAncestorOf(QApplication::focusWidget());
+        for (QWidget* child : old->findChildren<QWidget*>())
+            child->blockSignals(true);
+        m_scroll->takeWidget();
+        old->hide();
         old->deleteLater();
+        if (hadFocus)
+            m_scroll->setFocus(Qt::OtherFocusReason);
+    }
     m_body = new QWidget;
     m_form = new QFormLayout(m_body);
     m_form->setLabelAlignment(Qt::AlignRight);
@@ -330,54 +511,58 @@ void ParameterDock::rebuild() {
         addText(tr("Title"), QString::fromStdString(d.title), [this](const QString& v) {
             Design x = m_project->committedDesign();
             x.title = v.toStdString();
-            m_project->editDesign(x, tr("Edit title"));
-        });
+            return tryEditDesign(x, tr("Edit title"));
+        }, true);
         addText(tr("Description"), QString::fromStdString(d.description),
                 [this](const QString& v) {
                     Design x = m_project->committedDesign();
                     x.description = v.toStdString();
-                    m_project->editDesign(x, tr("Edit description"));
-                });
-        addNumber("operating_point", tr("Operating point"), units::forCoordinate(c), false, false,
+                    return tryEditDesign(x, tr("Edit description"));
+                }, true);
+        addNumber("operating_point", tr("Operating point"), units::forCoordinate(c), false,
+                  Bound::Any,
                   tr("Where the stable equilibrium is looked for"), false);
-        addNumber("range[0]", tr("Range from"), units::forCoordinate(c), false, false,
+        addNumber("range[0]", tr("Range from"), units::forCoordinate(c), false, Bound::Any,
                   tr("Lower end of the analysed range of q"), false);
-        addNumber("range[1]", tr("Range to"), units::forCoordinate(c), false, false,
+        addNumber("range[1]", tr("Range to"), units::forCoordinate(c), false, Bound::Any,
                   tr("Upper end of the analysed range of q"), false);
         addNumber("excitation.amplitude", tr("Excitation amplitude"), units::forCoordinate(c),
-                  true, true, tr("Base amplitude Y"), false);
-        addNumber("excitation.f_min", tr("Frequency from"), hz(), true, true, tr("FRF grid start"),
-                  false);
-        addNumber("excitation.f_max", tr("Frequency to"), hz(), true, true, tr("FRF grid end"),
-                  false);
+                  true, Bound::Positive, tr("Base amplitude Y"), false);
+        addNumber("excitation.f_min", tr("Frequency from"), hz(), true, Bound::Positive,
+                  tr("FRF grid start"), false);
+        addNumber("excitation.f_max", tr("Frequency to"), hz(), true, Bound::Positive,
+                  tr("FRF grid end"), false);
         break;
     case DesignSelection::Payload:
         m_title->setText(tr("Payload and damping"));
-        addNumber("payload.mass", tr("Mass"), {QStringLiteral("kg"), 1.0}, true, true,
+        addNumber("payload.mass", tr("Mass"), {QStringLiteral("kg"), 1.0}, true, Bound::Positive,
                   tr("Isolated mass"), false);
         addChoice(tr("Coordinate"), {"translation", "rotation"}, coordinateName(c),
                   [this](const QString& v) {
                       Design x = m_project->committedDesign();
                       x.payload.coordinate =
                           v == "rotation" ? Coordinate::Rotation : Coordinate::Translation;
-                      m_project->editDesign(x, tr("Set coordinate %1").arg(v));
+                      if (!tryEditDesign(x, tr("Set coordinate %1").arg(v)))
+                          refreshValues();
                   });
         addChoice(tr("Orientation"), {"vertical", "horizontal"},
                   orientationName(d.payload.orientation), [this](const QString& v) {
                       Design x = m_project->committedDesign();
                       x.payload.orientation =
                           v == "horizontal" ? Orientation::Horizontal : Orientation::Vertical;
-                      m_project->editDesign(x, tr("Set orientation %1").arg(v));
+                      if (!tryEditDesign(x, tr("Set orientation %1").arg(v)))
+                          refreshValues();
                   });
         if (c == Coordinate::Rotation)
-            addNumber("payload.arm", tr("Arm"), {QStringLiteral("mm"), 1e3}, false, true,
+            addNumber("payload.arm", tr("Arm"), {QStringLiteral("mm"), 1e3}, false, Bound::Positive,
                       tr("Distance of the payload from the hinge"), false);
-        addNumber("gravity", tr("Gravity"), {QStringLiteral("m/s²"), 1.0}, false, true,
+        addNumber("gravity", tr("Gravity"), {QStringLiteral("m/s²"), 1.0}, false,
+                  Bound::NonNegative,
                   tr("Gravitational acceleration"), false);
         addNumber("damping.viscous", tr("Viscous damping"),
                   {c == Coordinate::Rotation ? QStringLiteral("N·m·s/rad") : QStringLiteral("N·s/m"),
                    1.0},
-                  false, true, tr("Viscous damping coefficient c"), false);
+                  false, Bound::NonNegative, tr("Viscous damping coefficient c"), false);
         break;
     case DesignSelection::Element: {
         const auto& list = m_selection.added ? d.added : d.original;
@@ -404,13 +589,27 @@ void ParameterDock::rebuild() {
             Design x = m_project->committedDesign();
             auto& l = added ? x.added : x.original;
             l[static_cast<std::size_t>(index)].name = v.toStdString();
-            m_project->editDesign(x, tr("Rename to %1").arg(v));
-        });
+            return tryEditDesign(x, tr("Rename to %1").arg(v));
+        }, true);
         addElementRows(e, path, c);
         break;
     }
     }
     m_scroll->setWidget(m_body);
+    // Widgets made now would come last in the window's tab chain (after every plot), and Tab
+    // from the design tree would never reach them: chain them right after the scroll area,
+    // which is where the panel sits in the chain.
+    // (setTabOrder ignores a widget without focus: the scroll area takes it for the moment.)
+    m_scroll->setFocusPolicy(Qt::TabFocus);
+    QWidget* previous = m_scroll;
+    for (QWidget* w : m_body->findChildren<QWidget*>()) {
+        if (!(w->focusPolicy() & Qt::TabFocus) || w->window() != m_body->window() ||
+            qobject_cast<QAbstractSpinBox*>(w->parent()))
+            continue;
+        QWidget::setTabOrder(previous, w);
+        previous = w;
+    }
+    m_scroll->setFocusPolicy(Qt::NoFocus);
     refreshValues();
 }
 

@@ -4,6 +4,7 @@
 // allowed. Values are shown in engineering units and stored SI; a refused value shows why.
 #include "docks/DesignTreeDock.h"
 #include "Units.h"
+#include "model/Catalogue.hpp"
 
 #include <QDockWidget>
 #include <QHash>
@@ -14,6 +15,7 @@ class QLabel;
 class QSlider;
 class QCheckBox;
 class QScrollArea;
+class QLineEdit;
 
 namespace isolab {
 
@@ -30,6 +32,8 @@ public:
     QString errorText() const;
     /// Types a value (display units) into a parameter's spin box as a user would, then commits.
     bool enter(const QString& path, double displayValue);
+    /// For tests: the text field of a row ("Name", "Energy U(q)", "Title"), or nullptr.
+    QLineEdit* textField(const QString& label) const { return m_texts.value(label); }
 
 private:
     struct Row {
@@ -37,17 +41,29 @@ private:
         QSlider* slider = nullptr;
         QCheckBox* balance = nullptr;
         units::DisplayUnit unit;
+        QString label;
+        QString path;
+        Bound bound = Bound::Any;
         bool log = false;
         double sliderBase = 0;
     };
+    /// Rebuilds now, or, when called from inside a handler of one of the panel's own widgets
+    /// (whose sender the rebuild would delete), once that handler has returned.
+    void requestRebuild();
     void rebuild();
     void refreshValues();
+    /// Why a typed value (SI) cannot be right for the row, or empty.
+    QString boundProblem(const Row& r, double si) const;
+    /// A structural edit from the panel: refused (with the reason shown) when it would break a
+    /// design that builds. Returns whether it was committed.
+    bool tryEditDesign(const Design& after, const QString& text);
     QString structureKey() const;
     void addNumber(const QString& path, const QString& label, const units::DisplayUnit& unit,
-                   bool log, bool positive, const QString& tooltip, bool balanceAllowed,
+                   bool log, Bound bound, const QString& tooltip, bool balanceAllowed,
                    bool integer = false);
+    /// `apply` returns false when it refused the text: the field then keeps what was typed.
     void addText(const QString& label, const QString& value,
-                 std::function<void(const QString&)> apply);
+                 std::function<bool(const QString&)> apply, bool fullWidth = false);
     void addChoice(const QString& label, const QStringList& values, const QString& current,
                    std::function<void(const QString&)> apply);
     void addElementRows(const ElementData& e, const QString& path, Coordinate c);
@@ -64,7 +80,10 @@ private:
     QLabel* m_title = nullptr;
     QLabel* m_error = nullptr;
     QHash<QString, Row> m_rows;
+    QHash<QString, QLineEdit*> m_texts;
     QString m_structureKey;
+    int m_handlerDepth = 0;      ///< > 0 while a handler of the panel's own widgets runs
+    bool m_rebuildQueued = false;
 };
 
 } // namespace isolab
