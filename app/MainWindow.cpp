@@ -1,6 +1,7 @@
 #include "MainWindow.h"
 
 #include "AnalysisRunner.h"
+#include "HelpBrowser.h"
 #include "Autosave.h"
 #include "CurveViews.h"
 #include "Handles.h"
@@ -160,6 +161,8 @@ void MainWindow::buildActions() {
         m_viewMenu->addAction(d->toggleViewAction());
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("User &Manual"), this, [this] { HelpBrowser::open(this); })
+        ->setShortcut(Qt::Key_F1);
     help->addAction(tr("&About Isolab"), this, [this] {
         QMessageBox::about(
             this, tr("About Isolab"),

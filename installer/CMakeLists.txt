@@ -2,18 +2,37 @@
 # resources/ (desktop entry, icons, MIME type, AppStream metainfo, examples, licence).
 #   cmake --build build --target package     (or: cd build && cpack)
 # gives build/isolab_<version>_amd64.deb and build/isolab-<version>-Linux.tar.gz.
+# Debian wants man pages and the changelog gzip-compressed (gzip -n: no time stamp, so the
+# package is reproducible); they are made at build time beside the isolab program.
+include(GNUInstallDirs)
+find_program(ISOLAB_GZIP gzip REQUIRED)
+set(ISOLAB_MAN_GZ ${CMAKE_CURRENT_BINARY_DIR}/isolab.1.gz)
+set(ISOLAB_CHANGELOG_GZ ${CMAKE_CURRENT_BINARY_DIR}/changelog.gz)
+add_custom_command(OUTPUT ${ISOLAB_MAN_GZ}
+                   COMMAND ${ISOLAB_GZIP} -9n -c ${PROJECT_SOURCE_DIR}/resources/man/isolab.1 > ${ISOLAB_MAN_GZ}
+                   DEPENDS ${PROJECT_SOURCE_DIR}/resources/man/isolab.1 VERBATIM)
+add_custom_command(OUTPUT ${ISOLAB_CHANGELOG_GZ}
+                   COMMAND ${ISOLAB_GZIP} -9n -c ${CMAKE_CURRENT_SOURCE_DIR}/debian/changelog > ${ISOLAB_CHANGELOG_GZ}
+                   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/debian/changelog VERBATIM)
+add_custom_target(isolab_package_docs ALL DEPENDS ${ISOLAB_MAN_GZ} ${ISOLAB_CHANGELOG_GZ})
+add_dependencies(isolab isolab_package_docs) # cpack after building only isolab still works
+install(FILES ${ISOLAB_MAN_GZ} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${ISOLAB_CHANGELOG_GZ} DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/isolab)
+
 set(CPACK_PACKAGE_NAME "isolab")
 set(CPACK_PACKAGE_VERSION "${PROJECT_VERSION}")
 set(CPACK_PACKAGE_VENDOR "Isolab developers")
 set(CPACK_PACKAGE_CONTACT "Isolab developers <isolab@example.invalid>")
 set(CPACK_PACKAGE_HOMEPAGE_URL "${PROJECT_HOMEPAGE_URL}")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+# Debian wraps the long description at 80 columns: keep its lines shorter.
 set(CPACK_PACKAGE_DESCRIPTION
-    "Isolab is a desktop design workbench for passive vibration isolators with a very low
-natural frequency, built on the potential method: add an unstable system (inverted
-pendulum, oblique springs, magnets, buckled beams) to a stable one until the total
-potential is nearly flat, and watch stability, natural frequency and transmissibility
-change as you drag. A headless command line runs the same analyses from scripts.")
+    "Isolab is a desktop design workbench for passive vibration isolators with a
+very low natural frequency, built on the potential method: add an unstable
+system (inverted pendulum, oblique springs, magnets, buckled beams) to a
+stable one until the total potential is nearly flat, and watch stability,
+natural frequency and transmissibility change as you drag. A headless
+command line runs the same analyses from scripts.")
 set(CPACK_RESOURCE_FILE_LICENSE "${PROJECT_SOURCE_DIR}/resources/LICENSE")
 set(CPACK_GENERATOR "DEB;TGZ")
 set(CPACK_STRIP_FILES ON)

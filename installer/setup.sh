@@ -19,6 +19,8 @@ PACKAGES=(
   xvfb xauth imagemagick poppler-utils fonts-dejavu-core
   # packaging (cpack DEB: dpkg-shlibdeps) and checking the desktop files; rendering the icon PNGs
   dpkg-dev desktop-file-utils appstream shared-mime-info librsvg2-bin
+  # checking the package as Debian would (lintian) and its man page (man-db)
+  lintian man-db
 )
 # `setup.sh fuzz` (installer/dev.sh fuzz): clang and its libFuzzer/ASan/UBSan runtime too.
 if [ "${1:-}" = "fuzz" ]; then

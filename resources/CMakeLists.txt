@@ -6,6 +6,8 @@ file(GLOB ISOLAB_ICONS CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
 add_library(isolab_resources STATIC Resources.cpp)
 qt_add_resources(isolab_resources isolab_resources PREFIX / FILES ${ISOLAB_EXAMPLES} ${ISOLAB_ICONS})
 target_link_libraries(isolab_resources PUBLIC Qt6::Core)
+# The user manual (embedded and installed): manual/Manual.cmake.
+include(manual/Manual.cmake)
 
 # Installed files of the desktop program (the packages are made from these by CPack,
 # installer/CMakeLists.txt). Paths are relative to the prefix (/usr in the .deb).

@@ -27,6 +27,7 @@ const QList<Command>& commands() {
         {"report", "FILE -o REPORT.pdf", "vector PDF design report", runReportCommand},
         {"validate", "FILE", "check a project file; prints ok or every problem", runValidate},
         {"examples", "", "list the bundled examples", runExamples},
+        {"elements", "[TYPE] [--json]", "element types: potentials, parameters, units", runElements},
     };
     return table;
 }

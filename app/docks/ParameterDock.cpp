@@ -1,5 +1,6 @@
 #include "docks/ParameterDock.h"
 
+#include "HelpBrowser.h"
 #include "Project.h"
 #include "ValueSpinBox.h"
 #include "model/Catalogue.hpp"
@@ -15,6 +16,7 @@
 #include <QLineEdit>
 #include <QScrollArea>
 #include <QSlider>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -396,7 +398,15 @@ void ParameterDock::rebuild() {
             auto* desc = new QLabel(QString::fromStdString(t->description), m_body);
             desc->setWordWrap(true);
             desc->setStyleSheet("color:#555;");
-            m_form->addRow(desc);
+            // "?" opens the element's page of the manual (formula, diagram, every parameter).
+            auto* help = new QToolButton(m_body);
+            help->setText(QStringLiteral("?"));
+            help->setObjectName("ElementHelp");
+            help->setToolTip(tr("This element in the user manual"));
+            connect(help, &QToolButton::clicked, this, [this, type = e.type] {
+                HelpBrowser::open(this, HelpBrowser::elementPage(type));
+            });
+            m_form->addRow(help, desc);
         }
         const bool added = m_selection.added;
         const int index = m_selection.index;

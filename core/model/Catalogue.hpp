@@ -66,6 +66,12 @@ struct ElementType {
     std::string type;        ///< JSON type name
     std::string label;       ///< "Oblique springs"
     std::string description; ///< one line for the palette
+    /// The potential (or force law) in plain text with Unicode symbols, as the manual and
+    /// `isolab elements` print it; symbols are the parameters' (see ParamSpec::tooltip).
+    std::string formula;
+    /// A paragraph for the manual and `isolab elements TYPE`: what the element is, when to use
+    /// it, what its parameters mean together. Plain text, no markup.
+    std::string details;
     Role role = Role::Either;
     std::vector<ParamSpec> params;
     std::vector<ChoiceSpec> choices;
@@ -77,6 +83,11 @@ struct ElementType {
     const ParamSpec* param(std::string_view key) const;
     const ChoiceSpec* choice(std::string_view key) const;
 };
+
+/// The bound as users read it: "> 0", "≥ 0", "≥ 1" or "any".
+const char* boundText(Bound b);
+/// "original", "added" or "either": which system the element usually belongs to.
+const char* roleText(Role r);
 
 /// Every element type of SPEC §1.1 (immutable).
 const std::vector<ElementType>& elementCatalogue();

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Builds the .deb and .tar.gz from a finished build tree with cpack (into a temporary folder,
 # never into the build tree's own package files) and checks what a user would get:
-# the files, the Debian control fields, the desktop entry, MIME type, metainfo and icons, and
-# that the packaged binary runs.
+# the files, the Debian control fields, the desktop entry, MIME type, metainfo and icons, the
+# man page and the user manual, that lintian finds no error, and that the packaged binary runs.
 #
 # usage: test_package.sh BUILD_DIR SOURCE_DIR VERSION [CPACK]
 # Exit 0 ok, 1 a check failed, 77 skipped (a tool is missing; ctest's SKIP_RETURN_CODE).
@@ -28,6 +28,8 @@ need dpkg-shlibdeps dpkg-dev
 need desktop-file-validate desktop-file-utils
 need appstreamcli appstream
 need update-mime-database shared-mime-info
+need man man-db
+need lintian lintian
 command -v "$cpack" >/dev/null 2>&1 || missing+=("$cpack (package cmake)")
 if [ ${#missing[@]} -gt 0 ]; then
   skip "missing ${missing[*]}; installer/setup.sh installs them"
@@ -64,6 +66,15 @@ expected=(
   share/doc/isolab/copyright
 )
 for s in "${sizes[@]}"; do expected+=("share/icons/hicolor/${s}x${s}/apps/isolab.png"); done
+expected+=(share/man/man1/isolab.1.gz share/doc/isolab/changelog.gz)
+# The whole manual: every page and picture of resources/manual (the element pages are
+# generated at build time; the committed copies are checked equal by manual_pages_current).
+manual=()
+while IFS= read -r f; do manual+=("$f"); done < <(cd "$src/resources/manual" &&
+  find . -path ./generator -prune -o -type f \( -name '*.md' -o -name '*.png' -o -name '*.svg' \) -print |
+  sed 's|^\./||' | sort)
+[ ${#manual[@]} -gt 20 ] || fail "only ${#manual[@]} manual files in $src/resources/manual"
+for f in "${manual[@]}"; do expected+=("share/doc/isolab/manual/$f"); done
 examples=()
 for e in "$src"/resources/examples/*.isolab; do
   examples+=("$(basename "$e")")
@@ -90,6 +101,41 @@ root="$tmp/root/usr"
 for e in "${examples[@]}"; do
   cmp -s "$src/resources/examples/$e" "$root/share/isolab/examples/$e" || fail "example $e differs from the source"
 done
+
+for f in "${manual[@]}"; do
+  cmp -s "$src/resources/manual/$f" "$root/share/doc/isolab/manual/$f" || fail "manual file $f differs from the source"
+done
+
+# --- man page --------------------------------------------------------------------------------
+manpage="$root/share/man/man1/isolab.1.gz"
+if [ "$(head -c 2 "$manpage" | od -An -tx1 | tr -d ' \n')" != "1f8b" ]; then
+  fail "isolab.1.gz is not gzip-compressed"
+fi
+if manout="$(MANWIDTH=100 man -l "$manpage" 2>"$tmp/man.err")" && [ ! -s "$tmp/man.err" ]; then
+  ok "man -l renders isolab.1.gz"
+else
+  fail "man -l isolab.1.gz: $(cat "$tmp/man.err")"
+fi
+for section in NAME SYNOPSIS DESCRIPTION COMMANDS OPTIONS "EXIT STATUS" FILES EXAMPLES; do
+  echo "$manout" | grep -q "^$section" || fail "man page lacks the section $section"
+done
+# Every sub-command that isolab --help lists has its entry.
+commands="$(QT_QPA_PLATFORM=offscreen "$root/bin/isolab" --help 2>/dev/null | sed -n 's/^  isolab \([a-z][a-z-]*\).*/\1/p' | sort -u)"
+[ -n "$commands" ] || fail "no sub-command found in isolab --help"
+for c in $commands; do
+  echo "$manout" | grep -Eq "^ {7}$c( |\$)" || fail "man page has no entry for isolab $c"
+done
+ok "man page lists $(echo "$commands" | wc -w) sub-commands"
+
+# --- lintian ---------------------------------------------------------------------------------
+# No errors; the warnings that remain are printed (each is explained in the installer notes).
+lintian --tag-display-limit 0 "$deb" >"$tmp/lintian.txt" 2>&1
+if grep -q '^E:' "$tmp/lintian.txt"; then
+  fail "lintian errors: $(grep '^E:' "$tmp/lintian.txt" | tr '\n' ' ')"
+else
+  ok "lintian: no errors ($(grep -c '^W:' "$tmp/lintian.txt") warnings)"
+fi
+grep '^W:' "$tmp/lintian.txt" | sed 's/^/  lintian /'
 
 # --- control fields --------------------------------------------------------------------------
 field() { dpkg-deb -f "$deb" "$1"; }
