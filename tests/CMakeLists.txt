@@ -42,3 +42,8 @@ add_test(NAME gui-x11_x11_events
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui-x11/run_x11.sh
                  $<TARGET_FILE:gui-x11_x11_events>)
 set_tests_properties(gui-x11_x11_events PROPERTIES TIMEOUT 120)
+
+# The manual's element pages committed in resources/manual/elements/ are what the catalogue
+# generates (regenerate with: cmake --build build --target manual_pages).
+add_test(NAME manual_pages_current
+         COMMAND isolab_manualgen --check ${PROJECT_SOURCE_DIR}/resources/manual/elements)
