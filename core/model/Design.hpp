@@ -2,8 +2,11 @@
 /// @file Design.hpp
 /// The design as a plain value: what a project file holds, in SI units.
 
+#include "model/RandomExcitation.hpp"
+
 #include <array>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -64,6 +67,7 @@ struct Excitation {
     double fMin = 0.2;         ///< Hz
     double fMax = 20.0;        ///< Hz
     int points = 200;
+    std::optional<RandomExcitation> random = std::nullopt; ///< SPEC §1.5 (absent: none)
     bool operator==(const Excitation&) const = default;
 };
 
