@@ -2,8 +2,11 @@
 /// @file Design.hpp
 /// The design as a plain value: what a project file holds, in SI units.
 
+#include "model/RandomExcitation.hpp"
+
 #include <array>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -69,6 +72,7 @@ struct Excitation {
     int points = 200;
     ExcitationKind kind = ExcitationKind::Base;
     double force = 0.0;        ///< force amplitude F0, N or N·m (kind Force); 0: not given
+    std::optional<RandomExcitation> random = std::nullopt; ///< SPEC §1.5 (absent: none)
     bool operator==(const Excitation&) const = default;
 };
 
