@@ -29,7 +29,7 @@ isolab_add_tests(reliability isolab_app)
 add_test(NAME installer_package
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installer/test_package.sh
                  ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION} ${CMAKE_CPACK_COMMAND})
-set_tests_properties(installer_package PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+set_tests_properties(installer_package PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 # The manual's element pages committed in resources/manual/elements/ are what the catalogue
 # generates (regenerate with: cmake --build build --target manual_pages).

@@ -203,6 +203,9 @@ private slots:
         else
             img = QImage::fromData(v.toByteArray());
         QVERIFY2(!img.isNull(), v.typeName());
+        // ISOLAB_SHOT_DIR=DIR keeps a picture of the manual's window (to look at it).
+        if (!qEnvironmentVariableIsEmpty("ISOLAB_SHOT_DIR"))
+            help->grab().save(qEnvironmentVariable("ISOLAB_SHOT_DIR") + "/help-oblique-springs.png");
         QVERIFY(img.width() >= 200);
     }
 };

@@ -128,10 +128,15 @@ done
 ok "man page lists $(echo "$commands" | wc -w) sub-commands"
 
 # --- lintian ---------------------------------------------------------------------------------
-# No errors; the warnings that remain are printed (each is explained in the installer notes).
+# No errors. Warnings (none today) are printed so that a new one is seen.
+start=$(date +%s)
 lintian --tag-display-limit 0 "$deb" >"$tmp/lintian.txt" 2>&1
+lintian_rc=$?
+echo "lintian: $(($(date +%s) - start)) s"
 if grep -q '^E:' "$tmp/lintian.txt"; then
   fail "lintian errors: $(grep '^E:' "$tmp/lintian.txt" | tr '\n' ' ')"
+elif [ "$lintian_rc" -ne 0 ]; then
+  fail "lintian exited $lintian_rc: $(cat "$tmp/lintian.txt")"
 else
   ok "lintian: no errors ($(grep -c '^W:' "$tmp/lintian.txt") warnings)"
 fi
