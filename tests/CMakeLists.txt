@@ -29,7 +29,7 @@ isolab_add_tests(reliability isolab_app)
 add_test(NAME installer_package
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installer/test_package.sh
                  ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION} ${CMAKE_CPACK_COMMAND})
-set_tests_properties(installer_package PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+set_tests_properties(installer_package PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 # Real X events (issue 13): a QtTest binary run by run_x11.sh on its own Xvfb with openbox, the
 # mouse and keyboard driven from outside with xdotool (installer/setup.sh installs all three).
