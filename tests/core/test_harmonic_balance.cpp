@@ -323,6 +323,65 @@ private slots:
         QVERIFY(*td.summary.peakTransmissibility >= arrayMax);
         QVERIFY(rel(*td.summary.peakTransmissibility, arrayMax) < 2e-3);
     }
+
+    void asymmetricSofteningWellNeedsTheMean() {
+        // U = ½k1 q² + ⅓k2 q³, k2 = 8 k1 per metre: a well with a saddle at q = −0.125 m that
+        // softens; the orbit's mean shifts towards the saddle (the quadratic force's DC part).
+        const double k1 = 4 * kPi * kPi;
+        Design d;
+        d.payload.mass = 1;
+        d.payload.orientation = Orientation::Horizontal;
+        ElementData p = defaultElement("polynomial");
+        p.numbers = {{"k1", k1}, {"k2", 8 * k1}, {"k3", 0}, {"k5", 0}};
+        d.original.push_back(p);
+        d.viscousDamping = 2 * 0.02 * std::sqrt(k1);
+        d.range = {-0.3, 0.3};
+        d.excitation = {0.002, 0.8, 1.05, 40};
+        const Model m = Model::build(d);
+        FrfOptions o;
+        o.method = FrfMethod::HarmonicBalance;
+        const HbBranch b = traceHarmonicBalance(m, statics(m), o);
+        QCOMPARE(QString::fromStdString(b.status), QString("ok"));
+        QCOMPARE(b.folds.size(), std::size_t(2));
+        // Softening: the branch first turns back where the up sweep jumps up.
+        QVERIFY(!b.folds[0].jumpDown && b.folds[1].jumpDown);
+        const HbPoint& top = b.points[b.folds[1].before];
+        QVERIFY2(top.coefficients[0] < -0.1 * top.responseAmplitude,
+                 qPrintable(QString("mean %1, amplitude %2").arg(top.coefficients[0]).arg(top.responseAmplitude)));
+        const FrfResult hb = computeFrf(m, statics(m), o);
+        o.method = FrfMethod::Time;
+        const FrfResult td = computeFrf(m, statics(m), o);
+        QCOMPARE(QString::fromStdString(td.status), QString("ok"));
+        QVERIFY(td.summary.jumpDownHz && td.summary.jumpUpHz);
+        QVERIFY2(rel(*hb.summary.jumpDownHz, *td.summary.jumpDownHz) < 3e-3,
+                 qPrintable(QString("%1 vs %2").arg(*hb.summary.jumpDownHz).arg(*td.summary.jumpDownHz)));
+        QVERIFY2(rel(*hb.summary.jumpUpHz, *td.summary.jumpUpHz) < 3e-3,
+                 qPrintable(QString("%1 vs %2").arg(*hb.summary.jumpUpHz).arg(*td.summary.jumpUpHz)));
+    }
+
+    void cancelAndProgress() {
+        const Model m = Model::build(nlvibDuffing());
+        FrfOptions o;
+        o.method = FrfMethod::HarmonicBalance;
+        double last = -1;
+        bool monotone = true;
+        Progress p;
+        p.report = [&](double f) {
+            monotone = monotone && f >= last;
+            last = f;
+        };
+        const FrfResult r = computeFrf(m, statics(m), o, p);
+        QCOMPARE(QString::fromStdString(r.status), QString("ok"));
+        QVERIFY(monotone);
+        QCOMPARE(last, 1.0);
+        std::atomic<bool> cancel{true};
+        Progress c;
+        c.cancel = &cancel;
+        const FrfResult rc = computeFrf(m, statics(m), o, c);
+        QCOMPARE(QString::fromStdString(rc.status), QString("cancelled"));
+        for (double t : rc.up.transmissibility)
+            QVERIFY(std::isfinite(t));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestHarmonicBalance)
