@@ -117,6 +117,8 @@ private slots:
         clickButton(dlg, QDialogButtonBox::Ok);
         QVERIFY(dlg->isVisible());
         QVERIFY2(dlg->errorText().contains("increase"), qPrintable(dlg->errorText()));
+        if (!qEnvironmentVariableIsEmpty("ISOLAB_SHOT_DIR"))
+            dlg->grab().save(qEnvironmentVariable("ISOLAB_SHOT_DIR") + "/force-table-editor.png");
         editCell(dlg->table(), 1, 0, "abc");
         clickButton(dlg, QDialogButtonBox::Ok);
         QVERIFY2(dlg->errorText().contains("not a number"), qPrintable(dlg->errorText()));

@@ -187,6 +187,9 @@ private slots:
         const int needed = field->fontMetrics().horizontalAdvance(name) + 12;
         QTRY_VERIFY2(field->contentsRect().width() >= needed,
                      qPrintable(QString("%1 < %2").arg(field->contentsRect().width()).arg(needed)));
+        // A picture of the panel for looking at it, when asked for.
+        if (!qEnvironmentVariableIsEmpty("ISOLAB_SHOT_DIR"))
+            w.grab().save(qEnvironmentVariable("ISOLAB_SHOT_DIR") + "/parameter-panel.png");
     }
 
     // Item 17: Tab from the design tree reaches the parameter panel.

@@ -5,7 +5,7 @@
 // save/open round trips (into a temporary folder) in between. Menus and dialogs that open are
 // used for a few events and then closed by a timer, so nothing blocks.
 //
-// The CTest run is bounded (ISOLAB_MONKEY_EVENTS, default 2000 events, seed 13); a long run:
+// The CTest run is bounded (ISOLAB_MONKEY_EVENTS, default 1500 events, seed 13); a long run:
 // `installer/dev.sh monkey SECONDS` (ISOLAB_MONKEY_SECONDS, ISOLAB_MONKEY_SEED). A crash it
 // finds becomes a regression test with its seed (see regressionSeeds below, once there are any).
 #include "MainWindow.h"
@@ -47,7 +47,7 @@ public:
         ++m_events;
         if (m_events % 150 == 0)
             undoStorm();
-        if (m_events % 400 == 0 && !roundTrip(failure))
+        if (m_events % 200 == 0 && !roundTrip(failure))
             return false;
         QWidget* target = pickWidget();
         if (!target)
@@ -323,7 +323,7 @@ private slots:
                                  ? 13
                                  : qEnvironmentVariable("ISOLAB_MONKEY_SEED").toULongLong();
         const long events = qEnvironmentVariableIsEmpty("ISOLAB_MONKEY_EVENTS")
-                                ? 2000
+                                ? 1500
                                 : qEnvironmentVariable("ISOLAB_MONKEY_EVENTS").toLong();
         const double seconds = qEnvironmentVariable("ISOLAB_MONKEY_SECONDS").toDouble();
         run(seed, events, seconds);
