@@ -22,11 +22,14 @@ QString elementTitle(const ElementData& e) {
     const QString type = t ? QString::fromStdString(t->label) : QString::fromStdString(e.type);
     return e.name.empty() ? type : QStringLiteral("%1 — %2").arg(QString::fromStdString(e.name), type);
 }
-// Only one "balance" per design: an added or duplicated element gets fixed values instead.
+// Only one "balance" per design: an added or duplicated element gets fixed values instead,
+// its series children too.
 void dropBalance(ElementData& e) {
     for (const auto& key : e.balance)
         e.numbers[key] = 0.0;
     e.balance.clear();
+    for (ElementData& child : e.children)
+        dropBalance(child);
 }
 // Counts the tree's item handlers on the stack (see requestSync).
 class HandlerScope {

@@ -314,6 +314,30 @@ void ParameterDock::addNumber(const QString& path, const QString& label,
     if (r.balance)
         connect(r.balance, &QCheckBox::toggled, this, [this, path](bool on) {
             const HandlerScope scope(m_handlerDepth);
+            // "balance" where the design cannot solve it (a second one, one inside a series
+            // chain) broke the design, and a saved file could not be opened again (found by the
+            // monkey, seed 7): refused like any other edit that breaks a design that builds.
+            if (on) {
+                Design candidate = m_project->committedDesign();
+                QString why;
+                bool wasValid = true;
+                try {
+                    Model::build(candidate);
+                } catch (const DesignError&) {
+                    wasValid = false;
+                }
+                try {
+                    setBalance(candidate, path.toStdString());
+                    Model::build(candidate);
+                } catch (const DesignError& e) {
+                    why = QString::fromStdString(e.what());
+                }
+                if (wasValid && !why.isEmpty()) {
+                    showError(tr("Refused: %1").arg(why));
+                    refreshValues();
+                    return;
+                }
+            }
             QString error;
             if (!m_project->setBalanced(path, on, &error))
                 showError(error);

@@ -7,7 +7,9 @@
 #include "docks/ParameterDock.h"
 #include "model/ParamPath.hpp"
 
+#include <QCheckBox>
 #include <QDoubleSpinBox>
+#include <QTemporaryDir>
 #include <QLabel>
 #include <QScrollArea>
 #include <QStandardPaths>
@@ -169,6 +171,36 @@ private slots:
         QCOMPARE(w.project()->committedDesign().added.back().expression,
                  std::string("0.5*k*q^2 + q^4"));
         QCOMPARE(w.project()->undoStack()->count(), steps + 1);
+    }
+
+    // Found by the monkey (seed 7, ISOLAB_MONKEY_SECONDS=150): "balance" ticked on the preload
+    // of a spring inside a series chain was committed; the design no longer built, and the saved
+    // file could not be opened again. Now refused with the reason.
+    void balanceInsideSeriesChainRefused() {
+        MainWindow w;
+        w.resize(1400, 900);
+        w.show();
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        QVERIFY(w.openFile("example:series-negative-stiffness", true));
+        clickElement(w, "K1 in series");
+        QCheckBox* balance = nullptr;
+        for (QCheckBox* c : w.parameterDock()->findChildren<QCheckBox*>())
+            if (c->text() == "balance" && c->isVisible() && !balance)
+                balance = c; // the first: the series' first element's preload
+        QVERIFY(balance);
+        click(balance);
+        QCoreApplication::processEvents();
+        QVERIFY2(w.parameterDock()->errorText().startsWith("Refused"),
+                 qPrintable(w.parameterDock()->errorText()));
+        QCOMPARE(w.project()->undoStack()->count(), 0);
+        QVERIFY(!isBalanced(w.project()->committedDesign(), "added[0].elements[0].preload"));
+        QVERIFY(!balance->isChecked());
+        // What is saved opens again.
+        QTemporaryDir dir;
+        const QString path = dir.filePath("series.isolab");
+        QVERIFY(w.saveTo(path, true));
+        QVERIFY(w.openFile(path, true));
     }
 
     // Item 15: a long element name is not clipped in the Name field.

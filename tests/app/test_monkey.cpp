@@ -19,6 +19,8 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QDialog>
+#include <QDir>
+#include <QFileInfo>
 #include <QElapsedTimer>
 #include <QLineEdit>
 #include <QMenu>
@@ -224,7 +226,15 @@ private:
         if (!m_w.saveTo(path, true))
             return true; // a design that cannot be saved stays open and dirty (tested elsewhere)
         if (!m_w.openFile(path, true)) {
-            *failure = QStringLiteral("saved %1 but could not open it again").arg(path);
+            QString why;
+            try {
+                ProjectFile::read(path);
+            } catch (const ProjectFileError& e) {
+                why = e.message();
+            }
+            QFile::copy(path, QDir::temp().filePath(QFileInfo(path).fileName()));
+            *failure = QStringLiteral("saved %1 but could not open it again: %2 (kept in %3)")
+                           .arg(path, why, QDir::tempPath());
             return false;
         }
         ++m_roundTrips;
