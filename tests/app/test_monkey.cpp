@@ -5,7 +5,7 @@
 // save/open round trips (into a temporary folder) in between. Menus and dialogs that open are
 // used for a few events and then closed by a timer, so nothing blocks.
 //
-// The CTest run is bounded (ISOLAB_MONKEY_EVENTS, default 2000 events, seed 13); a long run:
+// The CTest run is bounded (ISOLAB_MONKEY_EVENTS, default 1500 events, seed 13); a long run:
 // `installer/dev.sh monkey SECONDS` (ISOLAB_MONKEY_SECONDS, ISOLAB_MONKEY_SEED). A crash it
 // finds becomes a regression test with its seed (see regressionSeeds below, once there are any).
 #include "MainWindow.h"
@@ -19,6 +19,8 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QDialog>
+#include <QDir>
+#include <QFileInfo>
 #include <QElapsedTimer>
 #include <QLineEdit>
 #include <QMenu>
@@ -47,7 +49,7 @@ public:
         ++m_events;
         if (m_events % 150 == 0)
             undoStorm();
-        if (m_events % 400 == 0 && !roundTrip(failure))
+        if (m_events % 200 == 0 && !roundTrip(failure))
             return false;
         QWidget* target = pickWidget();
         if (!target)
@@ -224,7 +226,15 @@ private:
         if (!m_w.saveTo(path, true))
             return true; // a design that cannot be saved stays open and dirty (tested elsewhere)
         if (!m_w.openFile(path, true)) {
-            *failure = QStringLiteral("saved %1 but could not open it again").arg(path);
+            QString why;
+            try {
+                ProjectFile::read(path);
+            } catch (const ProjectFileError& e) {
+                why = e.message();
+            }
+            QFile::copy(path, QDir::temp().filePath(QFileInfo(path).fileName()));
+            *failure = QStringLiteral("saved %1 but could not open it again: %2 (kept in %3)")
+                           .arg(path, why, QDir::tempPath());
             return false;
         }
         ++m_roundTrips;
@@ -323,7 +333,7 @@ private slots:
                                  ? 13
                                  : qEnvironmentVariable("ISOLAB_MONKEY_SEED").toULongLong();
         const long events = qEnvironmentVariableIsEmpty("ISOLAB_MONKEY_EVENTS")
-                                ? 2000
+                                ? 1500
                                 : qEnvironmentVariable("ISOLAB_MONKEY_EVENTS").toLong();
         const double seconds = qEnvironmentVariable("ISOLAB_MONKEY_SECONDS").toDouble();
         run(seed, events, seconds);
