@@ -28,9 +28,10 @@ struct CheapResults {
     quint64 generation = 0;
 };
 
-/// Pure: computes the cheap results of a design (never throws).
+/// Pure: computes the cheap results of a design (never throws). With `follow` the operating
+/// point is taken in the well that holds it (see analyzeStatics).
 CheapResults computeCheapResults(const Design& design, int curvePoints = 601,
-                                 int amplitudes = 40);
+                                 int amplitudes = 40, std::optional<double> follow = std::nullopt);
 
 class AnalysisRunner : public QObject {
     Q_OBJECT
@@ -47,6 +48,8 @@ signals:
 private:
     Project* m_project;
     std::shared_ptr<const CheapResults> m_cheap;
+    std::optional<Design> m_lastDesign; ///< the design m_cheap was computed from
+    std::optional<double> m_followQ;    ///< the last operating point (SI), kept through designs without one
     quint64 m_generation = 0;
 };
 

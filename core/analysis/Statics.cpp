@@ -165,7 +165,8 @@ namespace {
 
 StaticResult analyzeSamples(const Model& model, const std::vector<double>& qs,
                             const std::vector<double>& origF, const std::vector<double>& addedF,
-                            const std::vector<double>& totF, const std::vector<double>& totK) {
+                            const std::vector<double>& totF, const std::vector<double>& totK,
+                            std::optional<double> follow = std::nullopt) {
     StaticResult r;
     const int n = static_cast<int>(qs.size()) - 1;
     const double lo = model.design().range[0], hi = model.design().range[1];
@@ -252,13 +253,25 @@ StaticResult analyzeSamples(const Model& model, const std::vector<double>& qs,
     // indifferent interval is nearer.
     const Equilibrium* op = nullptr;
     int stableCount = 0;
+    const double ref = follow ? *follow : q0;
+    // Whether a barrier lies strictly between the reference and q (the reference sitting on a
+    // barrier within round-off does not count: the well is then chosen by distance).
+    auto separated = [&](double q) {
+        const double tol = 1e-9 * (hi - lo);
+        for (const auto& b : r.equilibria)
+            if (isBarrier(b) && std::min(ref, q) + tol < b.q && b.q < std::max(ref, q) - tol)
+                return true;
+        return false;
+    };
     for (const auto& e : r.equilibria)
-        if (e.stable) {
+        if (e.stable)
             ++stableCount;
-            if (!op || std::abs(e.q - q0) < std::abs(op->q - q0))
+    for (int pass = 0; pass < 2 && !op; ++pass)
+        for (const auto& e : r.equilibria)
+            if (e.stable && (pass == 1 || !follow || !separated(e.q)) &&
+                (!op || std::abs(e.q - ref) < std::abs(op->q - ref)))
                 op = &e;
-        }
-    if (indifferent && (!op || std::abs(indifferent->q - q0) <= std::abs(op->q - q0))) {
+    if (indifferent && (!op || std::abs(indifferent->q - ref) <= std::abs(op->q - ref))) {
         r.operatingPointReason = indifferent->reason;
         r.stability = StabilityClass::Neutral;
         return r;
@@ -401,6 +414,10 @@ StaticResult analyzeStatics(const Model& model) {
 }
 
 StaticResult analyzeStatics(const Model& model, const Curves& curves) {
+    return analyzeStatics(model, curves, std::nullopt);
+}
+
+StaticResult analyzeStatics(const Model& model, const Curves& curves, std::optional<double> follow) {
     const std::size_t m = curves.total.q.size();
     const auto sized = [m](const Curve& c) {
         return c.q.size() == m && c.F.size() == m && c.K.size() == m;
@@ -408,10 +425,14 @@ StaticResult analyzeStatics(const Model& model, const Curves& curves) {
     if (m < static_cast<std::size_t>(kScanIntervals) + 1 || !sized(curves.original) ||
         !sized(curves.added) || !sized(curves.total) ||
         curves.total.q.front() != model.design().range[0] ||
-        curves.total.q.back() != model.design().range[1])
-        return analyzeStatics(model); // too coarse or not this model's grid: scan afresh
+        curves.total.q.back() != model.design().range[1]) {
+        // Too coarse or not this model's grid: scan afresh.
+        const Curves c = computeCurves(model, kScanIntervals + 1);
+        return analyzeSamples(model, c.total.q, c.original.F, c.added.F, c.total.F, c.total.K,
+                              follow);
+    }
     return analyzeSamples(model, curves.total.q, curves.original.F, curves.added.F, curves.total.F,
-                          curves.total.K);
+                          curves.total.K, follow);
 }
 
 std::optional<OperatingPoint> originalAlone(const Design& design, std::string* reason) {

@@ -81,6 +81,12 @@ StaticResult analyzeStatics(const Model& model);
 /// The same, scanning for equilibria on already computed curves (of this model, at least 401
 /// points; otherwise it scans afresh): saves the scan when the curves are drawn anyway.
 StaticResult analyzeStatics(const Model& model, const Curves& curves);
+/// The same, with the operating point taken in the well that holds `follow` (the previous
+/// operating point, e.g. while a parameter is dragged): the stable equilibrium not separated
+/// from `follow` by a barrier (an unstable equilibrium), the nearest such one; without one, the
+/// stable equilibrium nearest `follow`. A drag into bistability then keeps the payload in the
+/// well it was in instead of jumping to whichever well is nearer the design's operating point.
+StaticResult analyzeStatics(const Model& model, const Curves& curves, std::optional<double> follow);
 
 /// Linear natural frequency of the original system alone (the design with its added system
 /// removed, "balance" re-solved), or nullopt with a reason when it has no stable equilibrium.
