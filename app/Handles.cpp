@@ -31,10 +31,12 @@ QVector<HandleSpec> handlesFor(const Design& d) {
             }
             if (p.handle == HandleAxis::Horizontal) {
                 h.xPath = path;
+                h.xLabel = QString::fromStdString(p.label);
                 h.xValue = v;
                 h.xLog = p.logScale;
             } else {
                 h.yPath = path;
+                h.yLabel = QString::fromStdString(p.label);
                 h.yValue = v;
                 h.yLog = p.logScale;
             }

@@ -217,6 +217,7 @@ void MainWindow::onCheapResults(const std::shared_ptr<const CheapResults>& r) {
     ResultsSummary s;
     s.coordinate = c;
     s.excitationAmplitude = d.excitation.amplitude;
+    s.qResolution = units::resolution(d);
     if (!r->model) {
         s.error = r->error;
         m_editor->setMessage(r->error);

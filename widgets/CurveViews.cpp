@@ -1,5 +1,6 @@
 #include "CurveViews.h"
 
+#include "AutoRange.h"
 #include "PlotStyle.h"
 #include "Units.h"
 
@@ -37,11 +38,12 @@ ForceStiffnessView::ForceStiffnessView(QWidget* parent) : QWidget(parent), m_plo
     m_stiffnessOriginal->setPen(QPen(plot::originalColor(), 1.5, Qt::DashLine));
     m_stiffnessOriginal->setName(tr("K original"));
     m_plot->legend->setVisible(true);
-    m_plot->legend->setBrush(QColor(255, 255, 255, 200));
     QFont lf = m_plot->legend->font();
     lf.setPointSizeF(8);
     m_plot->legend->setFont(lf);
-    m_plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignRight);
+    // Above the axes: inside, the legend covered the stiffness curve at the range ends.
+    plot::legendAbove(m_plot, 2); // two a line: three do not fit the narrow column
+    m_autoRange = new AutoRange(m_plot, [this] { m_plot->rescaleAxes(); });
 }
 
 void ForceStiffnessView::setData(const Curves& c, Coordinate coordinate) {
@@ -55,8 +57,7 @@ void ForceStiffnessView::setData(const Curves& c, Coordinate coordinate) {
     m_stiffness->setData(scaled(c.total.q, qu.factor), scaled(c.total.K, ku.factor), true);
     m_stiffnessOriginal->setData(scaled(c.original.q, qu.factor),
                                  scaled(c.original.K, ku.factor), true);
-    m_plot->rescaleAxes();
-    m_plot->replot(QCustomPlot::rpQueuedReplot);
+    m_autoRange->dataChanged();
 }
 
 void ForceStiffnessView::clear() {
@@ -76,6 +77,12 @@ FnAmplitudeView::FnAmplitudeView(QWidget* parent) : QWidget(parent), m_plot(make
     m_plot->yAxis->setLabel(tr("fn (Hz)"));
     m_plot->legend->setVisible(true);
     m_plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignRight);
+    m_autoRange = new AutoRange(m_plot, [this] {
+        m_plot->rescaleAxes();
+        QCPRange r = m_plot->yAxis->range();
+        m_plot->yAxis->setRange(0.0, std::max(r.upper * 1.1, 1e-6));
+        m_plot->xAxis->setRangeLower(0.0);
+    });
 }
 
 void FnAmplitudeView::setData(const FrequencyCurve& curve, std::optional<double> linearFnHz,
@@ -94,11 +101,7 @@ void FnAmplitudeView::setData(const FrequencyCurve& curve, std::optional<double>
         m_linear->setData({0.0, x.back()}, {*linearFnHz, *linearFnHz});
     else
         m_linear->data()->clear();
-    m_plot->rescaleAxes();
-    QCPRange r = m_plot->yAxis->range();
-    m_plot->yAxis->setRange(0.0, std::max(r.upper * 1.1, 1e-6));
-    m_plot->xAxis->setRangeLower(0.0);
-    m_plot->replot(QCustomPlot::rpQueuedReplot);
+    m_autoRange->dataChanged();
 }
 
 void FnAmplitudeView::clear() {

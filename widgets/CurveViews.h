@@ -10,6 +10,8 @@ class QCPGraph;
 
 namespace isolab {
 
+class AutoRange;
+
 /// Total force F and stiffness K against q (stiffness on the right axis), original dashed.
 class ForceStiffnessView : public QWidget {
     Q_OBJECT
@@ -24,6 +26,7 @@ private:
     QCPGraph* m_force;
     QCPGraph* m_stiffness;
     QCPGraph* m_stiffnessOriginal;
+    AutoRange* m_autoRange;
 };
 
 /// fn from the period integral against amplitude, with the linear fn as a reference line.
@@ -40,6 +43,7 @@ private:
     QCustomPlot* m_plot;
     QCPGraph* m_fn;
     QCPGraph* m_linear;
+    AutoRange* m_autoRange;
 };
 
 } // namespace isolab

@@ -1,5 +1,7 @@
 #include "FreeResponseView.h"
 
+#include "AutoRange.h"
+
 #include "PlotExport.h"
 #include "PlotStyle.h"
 #include "Units.h"
@@ -49,6 +51,13 @@ FreeResponseView::FreeResponseView(QWidget* parent) : QWidget(parent) {
     m_combined->setPen(QPen(plot::totalColor(), 2));
     m_plot->xAxis->setLabel(tr("t (s)"));
     m_plot->legend->setVisible(true);
+    m_autoRange = new AutoRange(m_plot, [this] {
+        m_plot->rescaleAxes();
+        const QCPRange y = m_plot->yAxis->range();
+        const double pad = std::max(std::abs(y.upper), std::abs(y.lower)) * 1.08;
+        if (pad > 0)
+            m_plot->yAxis->setRange(-pad, pad);
+    });
     QFont lf = m_plot->legend->font();
     lf.setPointSizeF(8);
     m_plot->legend->setFont(lf);
@@ -108,12 +117,7 @@ void FreeResponseView::setData(const std::optional<FreeResponse>& original, doub
     if (!reason.isEmpty())
         parts << reason;
     m_summary->setText(parts.join(QStringLiteral("   ·   ")));
-    m_plot->rescaleAxes();
-    const QCPRange y = m_plot->yAxis->range();
-    const double pad = std::max(std::abs(y.upper), std::abs(y.lower)) * 1.08;
-    if (pad > 0)
-        m_plot->yAxis->setRange(-pad, pad);
-    m_plot->replot(QCustomPlot::rpQueuedReplot);
+    m_autoRange->dataChanged(); // re-fits unless the user zoomed by hand
 }
 
 void FreeResponseView::clear(const QString& reason) {

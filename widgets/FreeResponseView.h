@@ -13,6 +13,7 @@ class QLabel;
 
 namespace isolab {
 
+class AutoRange;
 class ValueSpinBox;
 
 class FreeResponseView : public QWidget {
@@ -37,6 +38,7 @@ signals:
 
 private:
     QCustomPlot* m_plot;
+    AutoRange* m_autoRange = nullptr;
     QCPGraph* m_original;
     QCPGraph* m_combined;
     ValueSpinBox* m_initial;

@@ -28,4 +28,20 @@ void applyStyle(QCustomPlot* plot) {
     plot->setPlottingHint(QCP::phFastPolylines, true);
 }
 
+void legendAbove(QCustomPlot* plot, int columns) {
+    QCPLegend* legend = plot->legend;
+    if (plot->axisRect()->insetLayout()->take(legend))
+        plot->axisRect()->insetLayout()->simplify();
+    plot->plotLayout()->insertRow(0);
+    plot->plotLayout()->addElement(0, 0, legend);
+    plot->plotLayout()->setRowStretchFactor(0, 0.001);
+    legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+    legend->setWrap(columns);
+    legend->setBorderPen(Qt::NoPen);
+    legend->setBrush(Qt::NoBrush);
+    legend->setMargins(QMargins(4, 2, 4, 0));
+    legend->setMaximumSize(QWIDGETSIZE_MAX, QWIDGETSIZE_MAX);
+    legend->setLayer(QStringLiteral("legend"));
+}
+
 } // namespace isolab::plot

@@ -17,4 +17,8 @@ QColor unstableColor();
 /// Common axis, grid, font and interaction setup of a QCustomPlot.
 void applyStyle(QCustomPlot* plot);
 
+/// Moves the legend out of the axis rect into a row above it, `columns` entries a line, so it
+/// never covers data. (After this the legend is no longer in the axis rect's inset layout.)
+void legendAbove(QCustomPlot* plot, int columns);
+
 } // namespace isolab::plot

@@ -7,6 +7,7 @@
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QToolButton>
+#include <QToolTip>
 #include <QVBoxLayout>
 #include <qcustomplot.h>
 
@@ -24,9 +25,36 @@ QVector<double> scaled(const std::vector<double>& v, double f) {
 }
 QVector<double> toQ(const std::vector<double>& v) { return scaled(v, 1.0); }
 
-// Pixels of drag that double a logarithmic parameter (or add 50 % to a linear one).
+/// Linear interpolation of U along a curve (clamped to its ends).
+double uAt(const Curve& c, double q) {
+    if (c.q.empty())
+        return 0.0;
+    auto it = std::lower_bound(c.q.begin(), c.q.end(), q);
+    if (it == c.q.begin())
+        return c.U.front();
+    if (it == c.q.end())
+        return c.U.back();
+    const std::size_t i = static_cast<std::size_t>(it - c.q.begin());
+    const double w = (q - c.q[i - 1]) / (c.q[i] - c.q[i - 1]);
+    return c.U[i - 1] * (1 - w) + c.U[i] * w;
+}
+
+/// The curve with U(q_ref) subtracted.
+Curve relative(const Curve& c, double qRef) {
+    Curve r = c;
+    const double u0 = uAt(c, qRef);
+    for (double& u : r.U)
+        u -= u0;
+    return r;
+}
+
+// Pixels of drag that double a logarithmic parameter (or add 50 % to a linear one) where the
+// pointer cannot be followed exactly.
 constexpr double kPixelsPerDoubling = 160.0;
 constexpr double kHandleRadiusPx = 12.0;
+// Significant digits of a dragged value (fine: with Shift).
+constexpr int kDragDigits = 3;
+constexpr int kFineDragDigits = 4;
 
 } // namespace
 
@@ -35,7 +63,7 @@ PotentialEditor::PotentialEditor(QWidget* parent) : QWidget(parent) {
     plot::applyStyle(m_plot);
     m_plot->setNoAntialiasingOnDrag(true);
     m_plot->xAxis->setLabel(tr("q (mm)"));
-    m_plot->yAxis->setLabel(tr("Potential energy U (J)"));
+    m_plot->yAxis->setLabel(tr("Potential energy U − U(q_op) (J)"));
 
     auto mk = [&](const QColor& c, double width, Qt::PenStyle style, const QString& name) {
         QCPGraph* g = m_plot->addGraph();
@@ -104,8 +132,9 @@ PotentialEditor::PotentialEditor(QWidget* parent) : QWidget(parent) {
 
     m_fitButton = new QToolButton(this);
     m_fitButton->setText(tr("Fit"));
-    m_fitButton->setToolTip(tr("Fit the view to the curves (zoom and pan with the mouse wheel "
-                               "and by dragging the background)"));
+    m_fitButton->setToolTip(tr("Fit the view to the total potential and follow the design again "
+                               "(zoom and pan with the mouse wheel and by dragging the "
+                               "background; a double-click fits too)"));
     connect(m_fitButton, &QToolButton::clicked, this, &PotentialEditor::fitView);
 
     auto* top = new QHBoxLayout;
@@ -141,29 +170,29 @@ void PotentialEditor::setMessage(const QString& message) {
 void PotentialEditor::setData(const Curves& curves, const StaticResult& statics,
                               Coordinate coordinate) {
     m_message->setVisible(false);
-    m_curves = curves;
+    // Potentials are defined up to a constant: draw each relative to its value at the operating
+    // point (the thesis draws them so), or the offsets of, e.g., a LaCoste suspension (~5 J)
+    // squash a 1 mJ well into a flat line. The reference stays put during a drag so the curves
+    // move only by what the drag changes.
+    if (m_drag < 0) {
+        if (statics.operatingPoint)
+            m_refQ = statics.operatingPoint->q;
+        else if (!curves.total.q.empty())
+            m_refQ = std::clamp(0.0, curves.total.q.front(), curves.total.q.back());
+    }
+    m_curves.original = relative(curves.original, m_refQ);
+    m_curves.added = relative(curves.added, m_refQ);
+    m_curves.total = relative(curves.total, m_refQ);
     const units::DisplayUnit qu = units::forCoordinate(coordinate);
     m_qFactor = qu.factor;
     m_plot->xAxis->setLabel(tr("q (%1)").arg(qu.symbol));
 
-    m_original->setData(scaled(curves.original.q, m_qFactor), toQ(curves.original.U), true);
-    m_added->setData(scaled(curves.added.q, m_qFactor), toQ(curves.added.U), true);
-    m_total->setData(scaled(curves.total.q, m_qFactor), toQ(curves.total.U), true);
+    m_original->setData(scaled(m_curves.original.q, m_qFactor), toQ(m_curves.original.U), true);
+    m_added->setData(scaled(m_curves.added.q, m_qFactor), toQ(m_curves.added.U), true);
+    m_total->setData(scaled(m_curves.total.q, m_qFactor), toQ(m_curves.total.U), true);
 
     QVector<double> sx, sy, ux, uy;
-    const auto& t = curves.total;
-    auto totalAt = [&](double q) {
-        if (t.q.empty())
-            return 0.0;
-        auto it = std::lower_bound(t.q.begin(), t.q.end(), q);
-        if (it == t.q.begin())
-            return t.U.front();
-        if (it == t.q.end())
-            return t.U.back();
-        const std::size_t i = static_cast<std::size_t>(it - t.q.begin());
-        const double w = (q - t.q[i - 1]) / (t.q[i] - t.q[i - 1]);
-        return t.U[i - 1] * (1 - w) + t.U[i] * w;
-    };
+    auto totalAt = [this](double q) { return uAt(m_curves.total, q); };
     for (const auto& e : statics.equilibria) {
         (e.stable ? sx : ux).push_back(e.q * m_qFactor);
         (e.stable ? sy : uy).push_back(totalAt(e.q));
@@ -194,34 +223,55 @@ void PotentialEditor::setData(const Curves& curves, const StaticResult& statics,
         m_escapeLine->setVisible(false);
         m_escapeLabel->setVisible(false);
     }
-    placeHandles();
+    // Every design change re-fits unless the user zoomed or panned by hand since the last fit
+    // (not during a drag: the handle must stay under the pointer).
     if (m_autoFit && m_drag < 0)
-        fitView();
-    else
-        m_plot->replot(QCustomPlot::rpQueuedReplot);
-}
-
-double PotentialEditor::addedAt(double q) const {
-    const auto& a = m_curves.added;
-    if (a.q.size() < 2)
-        return 0.0;
-    auto it = std::lower_bound(a.q.begin(), a.q.end(), q);
-    if (it == a.q.begin())
-        return a.U.front();
-    if (it == a.q.end())
-        return a.U.back();
-    const std::size_t i = static_cast<std::size_t>(it - a.q.begin());
-    const double w = (q - a.q[i - 1]) / (a.q[i] - a.q[i - 1]);
-    return a.U[i - 1] * (1 - w) + a.U[i] * w;
-}
-
-void PotentialEditor::setHandles(const QVector<HandleSpec>& handles) {
-    m_handles = handles;
+        fitRanges();
     placeHandles();
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
+double PotentialEditor::addedAt(double q) const {
+    if (m_curves.added.q.size() < 2)
+        return 0.0;
+    return uAt(m_curves.added, q);
+}
+
+void PotentialEditor::setHandles(const QVector<HandleSpec>& handles) {
+    m_handles = handles;
+    if (m_autoFit && m_drag < 0)
+        fitRanges(); // the fit takes the handles in
+    placeHandles();
+    m_plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+double PotentialEditor::handleQ(int i) const {
+    if (i < 0 || i >= m_handles.size())
+        return 0.0;
+    return i < m_handleQ.size() ? m_handleQ[i] : m_handles[i].q;
+}
+
 void PotentialEditor::placeHandles() {
+    // Where each handle sits: at its spec's q, or nearer the operating point when the added
+    // curve there is outside the view (the view fits the total, and the added potential of a
+    // LaCoste suspension is far larger): a handle must be visible to be dragged. Not during a
+    // drag, where the handle stays where it was grabbed.
+    if (m_drag < 0 || m_handleQ.size() != m_handles.size()) {
+        m_handleQ.resize(m_handles.size());
+        const QCPRange yr = m_plot->yAxis->range();
+        const double lo = yr.lower + 0.02 * yr.size(), hi = yr.upper - 0.12 * yr.size();
+        for (int i = 0; i < m_handles.size(); ++i) {
+            const double q = m_handles[i].q;
+            double s = 1.0;
+            for (int k = 0; k < 40; ++k) {
+                const double y = addedAt(m_refQ + s * (q - m_refQ));
+                if (y >= lo && y <= hi)
+                    break;
+                s *= 0.85;
+            }
+            m_handleQ[i] = m_refQ + s * (q - m_refQ);
+        }
+    }
     QVector<double> hx, hy;
     while (m_handleLabels.size() < m_handles.size()) {
         auto* t = new QCPItemText(m_plot);
@@ -235,7 +285,7 @@ void PotentialEditor::placeHandles() {
         m_handleLabels[i]->setVisible(on);
         if (!on)
             continue;
-        const double x = m_handles[i].q * m_qFactor, y = addedAt(m_handles[i].q);
+        const double x = m_handleQ[i] * m_qFactor, y = addedAt(m_handleQ[i]);
         hx.push_back(x);
         hy.push_back(y);
         m_handleLabels[i]->position->setCoords(x, y);
@@ -247,19 +297,72 @@ void PotentialEditor::placeHandles() {
 QPointF PotentialEditor::handlePixel(int i) const {
     if (i < 0 || i >= m_handles.size())
         return {};
-    const double x = m_plot->xAxis->coordToPixel(m_handles[i].q * m_qFactor);
-    const double y = m_plot->yAxis->coordToPixel(addedAt(m_handles[i].q));
+    const double x = m_plot->xAxis->coordToPixel(handleQ(i) * m_qFactor);
+    const double y = m_plot->yAxis->coordToPixel(addedAt(handleQ(i)));
     return {x, y};
+}
+
+QString PotentialEditor::handleToolTip(int i) const {
+    if (i < 0 || i >= m_handles.size())
+        return {};
+    const HandleSpec& h = m_handles[i];
+    QStringList lines{QStringLiteral("<b>%1</b>").arg(h.label.toHtmlEscaped())};
+    if (!h.yPath.isEmpty())
+        lines << tr("↕ away from U = 0: more %1; toward it: less").arg(h.yLabel.toHtmlEscaped());
+    if (!h.xPath.isEmpty())
+        lines << tr("↔ right: more %1; left: less").arg(h.xLabel.toHtmlEscaped());
+    lines << tr("Shift: fine steps · Esc: cancel · release: one undo step");
+    return lines.join(QStringLiteral("<br>"));
+}
+
+int PotentialEditor::handleAt(const QPointF& pos) const {
+    int best = -1;
+    double bestD = kHandleRadiusPx;
+    for (int i = 0; i < m_handles.size(); ++i) {
+        const double d = QLineF(handlePixel(i), pos).length();
+        if (d < bestD) {
+            bestD = d;
+            best = i;
+        }
+    }
+    return best;
+}
+
+void PotentialEditor::fitRanges() {
+    // The total potential decides the view (it is what the design is about); the original and
+    // added curves may leave it. Markers sit on the total, so they are inside too.
+    const Curve& t = m_curves.total;
+    if (t.q.empty())
+        return;
+    double ylo = t.U.front(), yhi = t.U.front();
+    for (double u : t.U)
+        if (std::isfinite(u)) {
+            ylo = std::min(ylo, u);
+            yhi = std::max(yhi, u);
+        }
+    if (!std::isfinite(ylo) || !std::isfinite(yhi))
+        return;
+    // The handles sit on the added curve: take them in when that costs the total at most a
+    // factor 4 of height (driver-seat); otherwise (a LaCoste suspension, whose added potential
+    // dwarfs the total) they move toward the operating point instead (placeHandles).
+    const double span = yhi - ylo;
+    for (const HandleSpec& h : m_handles) {
+        const double a = addedAt(h.q);
+        if (a < ylo && yhi - a <= 4 * span)
+            ylo = a;
+        else if (a > yhi && a - ylo <= 4 * span)
+            yhi = a;
+    }
+    const double dy = std::max(yhi - ylo, 1e-12 * std::max(1.0, std::abs(yhi)));
+    // A little air around the curve so markers are not clipped; more on top for the legend.
+    m_plot->yAxis->setRange(ylo - 0.08 * dy, yhi + 0.25 * dy);
+    m_plot->xAxis->setRange(t.q.front() * m_qFactor, t.q.back() * m_qFactor);
 }
 
 void PotentialEditor::fitView() {
     m_autoFit = true;
-    m_plot->rescaleAxes(true);
-    // A little air around the curves so markers and handles are not clipped.
-    QCPRange x = m_plot->xAxis->range(), y = m_plot->yAxis->range();
-    const double dy = std::max(y.size(), 1e-12);
-    m_plot->yAxis->setRange(y.lower - 0.08 * dy, y.upper + 0.18 * dy);
-    m_plot->xAxis->setRange(x.lower, x.upper);
+    fitRanges();
+    placeHandles();
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
@@ -272,26 +375,36 @@ bool PotentialEditor::eventFilter(QObject* watched, QEvent* event) {
         onPress(me);
         if (m_drag >= 0)
             return true; // the handle takes the press: no range drag
-        if (me->button() == Qt::LeftButton)
-            m_autoFit = false; // the user pans the view
+        m_panPressed = me->button() == Qt::LeftButton;
+        m_panStart = me->position();
         break;
     }
-    case QEvent::MouseMove:
+    case QEvent::MouseMove: {
+        auto* me = static_cast<QMouseEvent*>(event);
         if (m_drag >= 0) {
-            onMove(static_cast<QMouseEvent*>(event));
+            onMove(me);
             return true;
-        } else {
-            // Hover feedback: a pointing hand over handles.
-            auto* me = static_cast<QMouseEvent*>(event);
-            bool over = false;
-            for (int i = 0; i < m_handles.size(); ++i)
-                over = over || QLineF(handlePixel(i), me->position()).length() < kHandleRadiusPx;
-            m_plot->setCursor(over ? Qt::OpenHandCursor : Qt::CrossCursor);
         }
+        // A click on the background is not a pan: only a drag of a few pixels is.
+        if (m_panPressed && (me->buttons() & Qt::LeftButton) &&
+            (me->position() - m_panStart).manhattanLength() > 3)
+            m_autoFit = false;
+        // Hover feedback: a hand and a tooltip saying what each direction changes.
+        const int over = me->buttons() == Qt::NoButton ? handleAt(me->position()) : -1;
+        m_plot->setCursor(over >= 0 ? Qt::OpenHandCursor : Qt::CrossCursor);
+        m_plot->setToolTip(handleToolTip(over));
         break;
+    }
     case QEvent::MouseButtonRelease:
+        m_panPressed = false;
         if (m_drag >= 0) {
             onRelease(static_cast<QMouseEvent*>(event));
+            return true;
+        }
+        break;
+    case QEvent::MouseButtonDblClick:
+        if (m_drag < 0 && handleAt(static_cast<QMouseEvent*>(event)->position()) < 0) {
+            fitView();
             return true;
         }
         break;
@@ -310,33 +423,27 @@ bool PotentialEditor::eventFilter(QObject* watched, QEvent* event) {
 void PotentialEditor::onPress(QMouseEvent* e) {
     if (e->button() != Qt::LeftButton)
         return;
-    int best = -1;
-    double bestD = kHandleRadiusPx;
-    for (int i = 0; i < m_handles.size(); ++i) {
-        const double d = QLineF(handlePixel(i), e->position()).length();
-        if (d < bestD) {
-            bestD = d;
-            best = i;
-        }
-    }
+    const int best = handleAt(e->position());
     if (best < 0)
         return;
     m_drag = best;
     // Like QCustomPlot's own range drag: no antialiasing while the curves move.
     m_plot->setNotAntialiasedElements(QCP::aeAll);
-    m_dragStart = e->position();
+    m_dragStart = m_lastPos = e->position();
+    m_dragOffset = {};
+    m_fine = e->modifiers().testFlag(Qt::ShiftModifier);
     m_dragStartSpec = m_handles[best];
-    // Dragging the handle away from zero deepens the added potential: more of the parameter.
-    m_dragSign = addedAt(m_handles[best].q) <= 0 ? 1.0 : -1.0;
+    m_dragY0 = addedAt(handleQ(best));
+    m_plot->setToolTip({});
+    QToolTip::hideText();
     m_plot->setCursor(Qt::ClosedHandCursor);
     m_plot->setFocus();
 }
 
-QList<ParamChange> PotentialEditor::changesFor(const QPointF& pos,
-                                               Qt::KeyboardModifiers mods) const {
-    const double fine = (mods & Qt::ShiftModifier) ? 0.1 : 1.0;
-    const double dx = (pos.x() - m_dragStart.x()) * fine;
-    const double dy = (pos.y() - m_dragStart.y()) * fine * m_dragSign; // pixels, down positive
+QList<ParamChange> PotentialEditor::changesFor(const QPointF& offset, bool fine) const {
+    const double dx = offset.x();
+    const HandleSpec& h = m_dragStartSpec;
+    const int digits = fine ? kFineDragDigits : kDragDigits;
     auto move = [](double v0, double d, bool log) {
         if (log || v0 != 0.0) {
             const double f = std::exp2(d / kPixelsPerDoubling);
@@ -345,22 +452,44 @@ QList<ParamChange> PotentialEditor::changesFor(const QPointF& pos,
         return 0.5 * d / kPixelsPerDoubling;
     };
     QList<ParamChange> out;
-    const HandleSpec& h = m_dragStartSpec;
     if (!h.xPath.isEmpty() && dx != 0.0)
-        out.push_back({h.xPath, move(h.xValue, dx, h.xLog)});
-    if (!h.yPath.isEmpty() && dy != 0.0)
-        out.push_back({h.yPath, move(h.yValue, dy, h.yLog)});
+        out.push_back({h.xPath, units::roundSignificant(move(h.xValue, dx, h.xLog), digits)});
+    if (!h.yPath.isEmpty() && offset.y() != 0.0) {
+        // The added potential is proportional to the vertical parameter (spring rate, mass,
+        // dipole moment): scale it so the curve passes through the pointer at the handle.
+        const QCPAxis* y = m_plot->yAxis;
+        const double target =
+            m_dragY0 + y->pixelToCoord(m_dragStart.y() + offset.y()) - y->pixelToCoord(m_dragStart.y());
+        const double pxPerUnit = std::abs(y->coordToPixel(1.0) - y->coordToPixel(0.0));
+        double v;
+        if (std::abs(m_dragY0) * pxPerUnit >= 8.0 && h.yValue != 0.0) {
+            v = h.yValue * std::clamp(target / m_dragY0, 1.0 / 64, 64.0);
+        } else {
+            // The curve is (nearly) flat at the handle: no ratio to follow, move by pixels.
+            const double sign = m_dragY0 <= 0 ? 1.0 : -1.0; // away from zero: more
+            v = move(h.yValue, offset.y() * sign, h.yLog);
+        }
+        out.push_back({h.yPath, units::roundSignificant(v, digits)});
+    }
     return out;
 }
 
 void PotentialEditor::onMove(QMouseEvent* e) {
-    const auto changes = changesFor(e->position(), e->modifiers());
+    // Fine mode applies to the motion made while Shift is held, not to the whole offset from
+    // the press: pressing Shift mid-drag must not make the value jump.
+    m_fine = e->modifiers().testFlag(Qt::ShiftModifier);
+    m_dragOffset += (e->position() - m_lastPos) * (m_fine ? 0.1 : 1.0);
+    m_lastPos = e->position();
+    const auto changes = changesFor(m_dragOffset, m_fine);
     if (!changes.isEmpty())
         emit previewRequested(changes);
 }
 
 void PotentialEditor::onRelease(QMouseEvent* e) {
-    const auto changes = changesFor(e->position(), e->modifiers());
+    const bool fine = e->modifiers().testFlag(Qt::ShiftModifier);
+    m_dragOffset += (e->position() - m_lastPos) * (fine ? 0.1 : 1.0);
+    m_lastPos = e->position();
+    const auto changes = changesFor(m_dragOffset, fine);
     m_drag = -1;
     m_plot->setNotAntialiasedElements(QCP::aeNone);
     m_plot->setCursor(Qt::OpenHandCursor);

@@ -107,7 +107,7 @@ void ResultsPanel::setSummary(const ResultsSummary& s) {
     const units::DisplayUnit joule{QStringLiteral("J"), 1.0};
     if (st.operatingPoint) {
         const auto& op = *st.operatingPoint;
-        m_rows["q"]->setText(units::format(op.q, qu));
+        m_rows["q"]->setText(units::format(op.q, qu, 4, s.qResolution));
         m_rows["stiffness"]->setText(units::format(op.stiffness, ku));
         m_rows["fn"]->setText(units::format(op.fnHz, hz));
     } else {
@@ -118,17 +118,17 @@ void ResultsPanel::setSummary(const ResultsSummary& s) {
     }
     m_rows["fnA"]->setText(s.fnAtExcitationHz
                                ? tr("%1 at %2").arg(units::format(*s.fnAtExcitationHz, hz),
-                                                    units::format(s.excitationAmplitude, qu))
+                                                    units::format(s.excitationAmplitude, qu, 4, s.qResolution))
                                : dash);
     m_rows["qzs"]->setText(st.qzsBand ? QStringLiteral("%1 … %2")
-                                            .arg(units::format(st.qzsBand->lo, qu),
-                                                 units::format(st.qzsBand->hi, qu))
+                                            .arg(units::format(st.qzsBand->lo, qu, 4, s.qResolution),
+                                                 units::format(st.qzsBand->hi, qu, 4, s.qResolution))
                                       : tr("none"));
     m_rows["depth"]->setText(st.well ? units::format(st.well->depthJ, joule) +
                                            (st.well->barrierIsRangeEnd ? tr(" (to range end)")
                                                                        : QString())
                                      : dash);
-    m_rows["escape"]->setText(st.well ? units::format(st.well->escapeAmplitude, qu) : dash);
+    m_rows["escape"]->setText(st.well ? units::format(st.well->escapeAmplitude, qu, 4, s.qResolution) : dash);
     int nStable = 0;
     for (const auto& e : st.equilibria)
         nStable += e.stable;

@@ -19,6 +19,7 @@ struct ResultsSummary {
     std::optional<double> fnAtExcitationHz; ///< fn at the excitation amplitude (period integral)
     double excitationAmplitude = 0;
     Coordinate coordinate = Coordinate::Translation;
+    double qResolution = 0; ///< SI; coordinates below it are round-off and print as 0
     QString error; ///< the design is invalid: this message, nothing else
 };
 

@@ -1,6 +1,8 @@
 #include "SweepView.h"
 
 #include "PlotExport.h"
+#include "AutoRange.h"
+#include "ParameterInfo.h"
 #include "PlotStyle.h"
 #include "ValueSpinBox.h"
 #include "model/ParamPath.hpp"
@@ -53,7 +55,13 @@ SweepView::SweepView(QWidget* parent) : QWidget(parent) {
     for (ValueSpinBox* b : {m_from, m_to}) {
         b->setRange(-1e12, 1e12);
         b->setMinimumWidth(80);
-        b->setToolTip(tr("SI units"));
+        b->setKeyboardTracking(false);
+        // A range typed by the user stays until another parameter is picked; otherwise it
+        // follows the design's current value.
+        connect(b, &QDoubleSpinBox::valueChanged, this, [this] {
+            if (!m_updating)
+                m_rangeEdited = true;
+        });
     }
     m_steps = new QSpinBox(pw);
     m_steps->setRange(2, 2000);
@@ -155,11 +163,19 @@ SweepView::SweepView(QWidget* parent) : QWidget(parent) {
     m_current->point1->setTypeY(QCPItemPosition::ptAxisRectRatio);
     m_current->point2->setTypeY(QCPItemPosition::ptAxisRectRatio);
     m_current->setVisible(false);
-    m_plot->legend->setVisible(false); // shown with the first result: no empty box
+    m_currentLabel = new QCPItemText(m_plot);
+    m_currentLabel->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
+    m_currentLabel->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
+    m_currentLabel->setColor(QColor(90, 90, 90));
+    m_currentLabel->setBrush(QColor(255, 255, 255, 200));
+    m_currentLabel->setVisible(false);
     QFont lf = m_plot->legend->font();
     lf.setPointSizeF(8);
     m_plot->legend->setFont(lf);
-    m_plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+    // Above the plot, not over the curves (the load-sensitivity curves fill the top right).
+    plot::legendAbove(m_plot, 3);
+    m_plot->legend->setVisible(false); // shown with the first result: no empty box
+    m_autoRange = new AutoRange(m_plot, [this] { fit(); });
     PlotExport::installContextMenu(m_plot, QStringLiteral("sweep"));
     for (QCPGraph* g : {m_fn, m_unstable, m_peakT, m_fnNone, m_fnContinuous, m_fnRatchet})
         g->removeFromLegend();
@@ -179,17 +195,24 @@ void SweepView::setDesign(const Design& d) {
     const bool massChanged = first || d.payload.mass != m_design.payload.mass;
     m_design = d;
     m_hasDesign = true;
-    QStringList paths;
-    for (const std::string& p : parameterPaths(d))
+    QStringList paths, titles;
+    for (const std::string& p : parameterPaths(d)) {
         paths << QString::fromStdString(p);
-    QStringList old;
-    for (int i = 0; i < m_param->count(); ++i)
-        old << m_param->itemText(i);
-    if (paths != old) {
-        const QString keep = m_param->currentText();
+        titles << describeParameter(d, p).title();
+    }
+    QStringList old, oldTitles;
+    for (int i = 0; i < m_param->count(); ++i) {
+        old << m_param->itemData(i).toString();
+        oldTitles << m_param->itemText(i);
+    }
+    if (paths != old || titles != oldTitles) {
+        const QString keep = parameter();
         const QSignalBlocker block(m_param);
         m_param->clear();
-        m_param->addItems(paths);
+        for (qsizetype k = 0; k < paths.size(); ++k) {
+            m_param->addItem(titles[k], paths[k]);
+            m_param->setItemData(static_cast<int>(k), paths[k], Qt::ToolTipRole);
+        }
         int i = paths.indexOf(keep);
         if (i < 0) {
             // A good first pick: the added system's first parameter, the one usually tuned.
@@ -204,8 +227,13 @@ void SweepView::setDesign(const Design& d) {
         }
         m_param->setCurrentIndex(i);
         if (paths.indexOf(keep) < 0)
-            onParameterPicked();
+            m_rangeEdited = false;
     }
+    // The range follows the design (another example, an edit) until the user types one.
+    if (!m_rangeEdited)
+        defaultRangeAroundCurrent();
+    else
+        showUnits();
     if (massChanged) {
         m_m1->setValue(d.payload.mass * 0.5);
         m_m2->setValue(d.payload.mass * 1.5);
@@ -215,32 +243,81 @@ void SweepView::setDesign(const Design& d) {
 }
 
 void SweepView::onParameterPicked() {
-    if (!m_hasDesign || m_param->currentText().isEmpty())
+    m_rangeEdited = false;
+    defaultRangeAroundCurrent();
+    markCurrent();
+    m_plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+ParameterInfo SweepView::info(const QString& path) const {
+    return describeParameter(m_design, path.toStdString());
+}
+
+void SweepView::showUnits() {
+    const ParameterInfo pi = info(parameter());
+    const QString suffix = pi.unit.symbol.isEmpty() ? QString() : QLatin1Char(' ') + pi.unit.symbol;
+    const double f = pi.unit.factor;
+    if (m_shownFactor == f && m_from->suffix() == suffix)
+        return;
+    // Same SI values, new display unit.
+    const double a = fromSI(), b = toSI();
+    m_updating = true;
+    m_shownFactor = f;
+    m_from->setSuffix(suffix);
+    m_to->setSuffix(suffix);
+    m_from->setValue(a * f);
+    m_to->setValue(b * f);
+    m_updating = false;
+}
+
+void SweepView::defaultRangeAroundCurrent() {
+    if (!m_hasDesign || parameter().isEmpty())
         return;
     try {
-        const double v = getParameter(m_design, m_param->currentText().toStdString());
+        const double v = getParameter(m_design, parameter().toStdString());
         const auto [a, b] = defaultRange(v);
-        m_from->setValue(a);
-        m_to->setValue(b);
+        const ParameterInfo pi = info(parameter());
+        m_updating = true;
+        m_shownFactor = pi.unit.factor;
+        const QString suffix =
+            pi.unit.symbol.isEmpty() ? QString() : QLatin1Char(' ') + pi.unit.symbol;
+        m_from->setSuffix(suffix);
+        m_to->setSuffix(suffix);
+        m_from->setValue(a * pi.unit.factor);
+        m_to->setValue(b * pi.unit.factor);
+        m_updating = false;
     } catch (const std::exception&) {
+        m_updating = false;
     }
 }
+
+double SweepView::fromSI() const { return m_from->value() / m_shownFactor; }
+double SweepView::toSI() const { return m_to->value() / m_shownFactor; }
 
 void SweepView::markCurrent() {
     double v = 0;
     bool ok = m_hasDesign;
-    if (ok) {
+    // Over the plotted study only: the line says where the design is on that curve.
+    const QString path = m_plotted;
+    ParameterInfo pi;
+    if (ok && !path.isEmpty()) {
         try {
-            v = mode() == Mode::Load ? m_design.payload.mass
-                                     : getParameter(m_design, m_param->currentText().toStdString());
+            pi = info(path);
+            v = getParameter(m_design, path.toStdString());
         } catch (const std::exception&) {
             ok = false;
         }
+    } else {
+        ok = false;
     }
     m_current->setVisible(ok);
+    m_currentLabel->setVisible(ok);
     if (ok) {
-        m_current->point1->setCoords(v, 0);
-        m_current->point2->setCoords(v, 1);
+        const double x = v * pi.unit.factor;
+        m_current->point1->setCoords(x, 0);
+        m_current->point2->setCoords(x, 1);
+        m_currentLabel->position->setCoords(x, 0.02);
+        m_currentLabel->setText(tr(" current %1").arg(units::format(v, pi.unit)));
     }
 }
 
@@ -248,11 +325,11 @@ void SweepView::run() {
     if (mode() == Mode::Load)
         emit loadRequested(m_m1->value(), m_m2->value(), m_loadSteps->value());
     else
-        emit sweepRequested(m_param->currentText(), m_from->value(), m_to->value(),
-                            m_steps->value(), m_withFrf->isChecked());
+        emit sweepRequested(parameter(), fromSI(), toSI(), m_steps->value(),
+                            m_withFrf->isChecked());
 }
 
-void SweepView::solve() { emit solveRequested(m_param->currentText(), m_target->value()); }
+void SweepView::solve() { emit solveRequested(parameter(), m_target->value()); }
 
 void SweepView::setProgress(double fraction) {
     const bool busy = fraction >= 0;
@@ -266,20 +343,23 @@ void SweepView::setProgress(double fraction) {
 void SweepView::setSweep(const SweepResult& r) {
     QVector<double> x, y, ux, uy, tx, ty;
     int stable = 0;
+    const ParameterInfo pi = info(QString::fromStdString(r.param));
+    const double f = pi.unit.factor;
     for (const SweepPoint& p : r.points) {
         if (p.ok && p.stable) {
-            x << p.value;
+            x << p.value * f;
             y << p.fnHz;
             ++stable;
         } else {
-            ux << p.value;
+            ux << p.value * f;
             uy << 0.0;
         }
         if (p.peakTransmissibility) {
-            tx << p.value;
+            tx << p.value * f;
             ty << *p.peakTransmissibility;
         }
     }
+    m_plotted = QString::fromStdString(r.param);
     for (QCPGraph* g : {m_fnNone, m_fnContinuous, m_fnRatchet}) {
         g->data()->clear();
         g->removeFromLegend();
@@ -298,16 +378,10 @@ void SweepView::setSweep(const SweepResult& r) {
         m_peakT->removeFromLegend();
     m_plot->yAxis2->setVisible(!tx.isEmpty());
     m_plot->legend->setVisible(true);
-    m_plot->xAxis->setLabel(QString::fromStdString(r.param) + tr(" (SI)"));
+    m_plot->xAxis->setLabel(pi.title());
     m_plot->yAxis->setLabel(tr("fn (Hz)"));
-    m_plot->rescaleAxes();
-    m_plot->yAxis->setRangeLower(0);
-    m_plot->yAxis->setRangeUpper(m_plot->yAxis->range().upper * 1.08 + 1e-9);
-    if (!tx.isEmpty()) {
-        m_plot->yAxis2->setRangeLower(0);
-        m_plot->yAxis2->setRangeUpper(m_plot->yAxis2->range().upper * 1.08);
-    }
     markCurrent();
+    m_autoRange->reset(); // a new study: fit it
     if (r.status == "ok")
         m_status->setText(tr("%1 values, %2 stable").arg(r.points.size()).arg(stable));
     else
@@ -345,10 +419,9 @@ void SweepView::setLoad(const LoadSensitivity& r) {
     m_plot->legend->setVisible(true);
     m_plot->xAxis->setLabel(tr("Payload mass (kg)"));
     m_plot->yAxis->setLabel(tr("fn (Hz)"));
-    m_plot->rescaleAxes();
-    m_plot->yAxis->setRangeLower(0);
-    m_plot->yAxis->setRangeUpper(m_plot->yAxis->range().upper * 1.08 + 1e-9);
+    m_plotted = QStringLiteral("payload.mass");
     markCurrent();
+    m_autoRange->reset();
     if (r.status == "ok")
         m_status->setText(tr("%1 masses; missing points are unstable").arg(r.points.size()));
     else
@@ -357,32 +430,56 @@ void SweepView::setLoad(const LoadSensitivity& r) {
 }
 
 void SweepView::setSolveResult(const QString& path, const SolveResult& r) {
+    const ParameterInfo pi = info(path);
     if (r.ok)
-        m_status->setText(tr("%1 = %2 gives fn = %3 Hz (applied; Undo reverts)")
-                              .arg(path)
-                              .arg(r.value, 0, 'g', 6)
-                              .arg(r.fnHz, 0, 'g', 4));
+        m_status->setText(tr("%1 = %2 gives fn = %3 (applied; Undo reverts)")
+                              .arg(pi.name, units::format(r.value, pi.unit, 6),
+                                   units::format(r.fnHz, {QStringLiteral("Hz"), 1.0})));
     else
         m_status->setText(tr("Solve: %1").arg(QString::fromStdString(r.reason)));
 }
 
 void SweepView::setMode(Mode m) { m_mode->setCurrentIndex(static_cast<int>(m)); }
 SweepView::Mode SweepView::mode() const { return static_cast<Mode>(m_mode->currentIndex()); }
-QString SweepView::parameter() const { return m_param->currentText(); }
-void SweepView::setParameter(const QString& path) { m_param->setCurrentText(path); }
+QString SweepView::parameter() const { return m_param->currentData().toString(); }
+void SweepView::setParameter(const QString& path) {
+    const int i = m_param->findData(path);
+    if (i >= 0)
+        m_param->setCurrentIndex(i);
+}
 void SweepView::setRange(double from, double to, int steps) {
     if (mode() == Mode::Load) {
         m_m1->setValue(from);
         m_m2->setValue(to);
         m_loadSteps->setValue(steps);
     } else {
-        m_from->setValue(from);
-        m_to->setValue(to);
+        m_updating = true;
+        m_from->setValue(from * m_shownFactor);
+        m_to->setValue(to * m_shownFactor);
+        m_updating = false;
+        m_rangeEdited = true;
         m_steps->setValue(steps);
     }
 }
 void SweepView::setTargetFn(double hz) { m_target->setValue(hz); }
 void SweepView::setWithFrf(bool on) { m_withFrf->setChecked(on); }
 QString SweepView::statusText() const { return m_status->text(); }
+
+void SweepView::fit() {
+    m_plot->rescaleAxes();
+    m_plot->yAxis->setRangeLower(0);
+    m_plot->yAxis->setRangeUpper(m_plot->yAxis->range().upper * 1.08 + 1e-9);
+    if (m_plot->yAxis2->visible()) {
+        m_plot->yAxis2->setRangeLower(0);
+        m_plot->yAxis2->setRangeUpper(m_plot->yAxis2->range().upper * 1.08 + 1e-9);
+    }
+    // The current value is marked: keep it in view.
+    if (m_current->visible()) {
+        const double x = m_current->point1->coords().x();
+        QCPRange xr = m_plot->xAxis->range();
+        xr.expand(x);
+        m_plot->xAxis->setRange(xr);
+    }
+}
 
 } // namespace isolab

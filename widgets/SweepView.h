@@ -2,6 +2,7 @@
 // Parameter studies: fn (with stability, and the linear peak T when asked) against any numeric
 // parameter (thesis Fig. 4.9, 7.10); "solve for a target fn"; and load sensitivity, fn against
 // payload mass for each recenter mode (thesis ch. 3).
+#include "ParameterInfo.h"
 #include "analysis/Studies.hpp"
 #include "model/Design.hpp"
 
@@ -10,6 +11,7 @@
 class QCustomPlot;
 class QCPGraph;
 class QCPItemStraightLine;
+class QCPItemText;
 class QCheckBox;
 class QComboBox;
 class QLabel;
@@ -19,6 +21,7 @@ class QStackedWidget;
 
 namespace isolab {
 
+class AutoRange;
 class ValueSpinBox;
 
 class SweepView : public QWidget {
@@ -37,9 +40,13 @@ public:
 
     void setMode(Mode m);
     Mode mode() const;
+    /// The picked parameter's path ("added[0].stiffness"); the picker shows its name and unit.
     QString parameter() const;
     void setParameter(const QString& path);
+    /// Range in SI (the boxes show it in the parameter's display unit).
     void setRange(double from, double to, int steps);
+    double rangeFrom() const { return fromSI(); }
+    double rangeTo() const { return toSI(); }
     void setTargetFn(double hz);
     void setWithFrf(bool on);
     QString statusText() const;
@@ -58,6 +65,12 @@ signals:
 private:
     void onParameterPicked();
     void markCurrent();
+    void fit();
+    void showUnits();
+    void defaultRangeAroundCurrent();
+    double fromSI() const;
+    double toSI() const;
+    ParameterInfo info(const QString& path) const;
 
     QComboBox* m_mode;
     QStackedWidget* m_stack;
@@ -82,8 +95,14 @@ private:
     QCPGraph* m_fnContinuous;
     QCPGraph* m_fnRatchet;
     QCPItemStraightLine* m_current;
+    QCPItemText* m_currentLabel = nullptr;
+    AutoRange* m_autoRange = nullptr;
     Design m_design;
+    QString m_plotted;          ///< path of the study on the plot
+    double m_shownFactor = 1.0; ///< from/to boxes show SI × this
     bool m_hasDesign = false;
+    bool m_rangeEdited = false; ///< the user typed a range: keep it
+    bool m_updating = false;
 };
 
 } // namespace isolab

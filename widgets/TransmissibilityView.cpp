@@ -1,5 +1,6 @@
 #include "TransmissibilityView.h"
 
+#include "AutoRange.h"
 #include "PlotExport.h"
 #include "PlotStyle.h"
 #include "Units.h"
@@ -116,20 +117,27 @@ TransmissibilityView::TransmissibilityView(QWidget* parent) : QWidget(parent) {
     lay->addWidget(m_plot, 1);
 
     auto* bottom = new QHBoxLayout;
+    // Readout and status wrap instead of being cut ("down 0.048(", "jump u"); Ignored keeps a
+    // long line from widening the window.
     m_readout = new QLabel(this);
+    m_readout->setObjectName("readout");
     m_readout->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_readout->setMinimumWidth(0);
-    m_readout->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    m_readout->setWordWrap(true);
+    m_readout->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Minimum);
     m_status = new QLabel(this);
+    m_status->setObjectName("status");
     m_status->setStyleSheet(QStringLiteral("color: #555"));
-    m_status->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    m_status->setWordWrap(true);
+    m_status->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Minimum);
     m_evalFreq = new ValueSpinBox(this);
     m_evalFreq->setObjectName("evaluationFrequency");
     m_evalFreq->setRange(1e-4, 1e5);
     m_evalFreq->setSuffix(tr(" Hz"));
     m_evalFreq->setValue(5.0);
     m_evalFreq->setKeyboardTracking(false);
-    m_evalFreq->setToolTip(tr("Excitation frequency at which the results panel reads T"));
+    m_evalFreq->setToolTip(tr("Excitation frequency at which the results panel reads T (a click "
+                              "on the plot sets it)"));
     bottom->addWidget(m_restart);
     bottom->addWidget(m_cancel);
     bottom->addWidget(m_progress);
@@ -137,13 +145,10 @@ TransmissibilityView::TransmissibilityView(QWidget* parent) : QWidget(parent) {
     bottom->addWidget(small(tr("T at"), this));
     bottom->addWidget(m_evalFreq);
     lay->addLayout(bottom);
-    // The readout and the sweep status get a line of their own: side by side with the buttons
+    // The readout and the sweep status get a line each: side by side (and beside the buttons)
     // they were clipped at the default window size.
-    auto* info = new QHBoxLayout;
-    m_status->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
-    info->addWidget(m_readout, 3);
-    info->addWidget(m_status, 2);
-    lay->addLayout(info);
+    lay->addWidget(m_readout);
+    lay->addWidget(m_status);
 
     // Log-log axes.
     m_plot->xAxis->setScaleType(QCPAxis::stLogarithmic);
@@ -209,15 +214,16 @@ TransmissibilityView::TransmissibilityView(QWidget* parent) : QWidget(parent) {
     QFont lf = m_plot->legend->font();
     lf.setPointSizeF(8);
     m_plot->legend->setFont(lf);
-    // Compact: the dock is short and the legend must not hide the resonance.
-    m_plot->legend->setRowSpacing(-3);
     m_plot->legend->setIconSize(20, 8);
-    m_plot->legend->setBrush(QColor(255, 255, 255, 200));
-    m_plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignLeft);
+    // Above the axes in one row: inside, it hid the curves and the "isolation from" label.
+    plot::legendAbove(m_plot, 4);
+    m_autoRange = new AutoRange(m_plot, [this] { fit(); });
     PlotExport::installContextMenu(m_plot, QStringLiteral("transmissibility"));
     setDb(false);
 
     connect(m_plot, &QCustomPlot::mouseMove, this, &TransmissibilityView::onMouseMove);
+    connect(m_plot, &QCustomPlot::mousePress, this, &TransmissibilityView::onMousePress);
+    connect(m_plot, &QCustomPlot::mouseRelease, this, &TransmissibilityView::onMouseRelease);
     connect(m_dbBox, &QCheckBox::toggled, this, &TransmissibilityView::setDb);
     connect(m_timeBox, &QCheckBox::toggled, this, &TransmissibilityView::timeDomainToggled);
     connect(m_cancel, &QPushButton::clicked, this, &TransmissibilityView::cancelRequested);
@@ -299,6 +305,8 @@ void TransmissibilityView::setDb(bool db) {
         m_plot->yAxis->setNumberFormat(QStringLiteral("gb"));
         m_plot->yAxis->setLabel(tr("Transmissibility |X|/|Y|"));
     }
+    if (m_autoRange)
+        m_autoRange->reset(); // the y-axis changed units: a hand zoom means nothing now
     if (m_original)
         redraw();
 }
@@ -351,33 +359,34 @@ void TransmissibilityView::redraw() {
     fill(m_up, m_timeData && m_timeData->hasUp ? &m_timeData->up : nullptr);
     fill(m_down, m_timeData && m_timeData->hasDown ? &m_timeData->down : nullptr);
 
+    m_hasData = any;
     if (any) {
         const double one = m_db ? 0.0 : 1.0;
         m_unity->setData({fLo, fHi}, {one, one});
-        m_plot->xAxis->setRange(fLo, fHi);
-        tLo = std::max(std::min(tLo, 0.8), tHi * 1e-6);
-        tHi = std::max(tHi, 1.2);
-        if (m_db)
-            m_plot->yAxis->setRange(toDb(tLo) - 3, toDb(tHi) + 3);
-        else
-            m_plot->yAxis->setRange(tLo / 1.5, tHi * 1.8);
+        m_fLo = fLo;
+        m_fHi = fHi;
+        m_tLo = tLo;
+        m_tHi = tHi;
     } else {
         m_unity->data()->clear();
     }
+    if (m_autoRange->isAuto())
+        fit();
 
     const FrfSummary* ts = m_timeData ? &m_timeData->summary : nullptr;
     const auto up = ts ? ts->jumpUpHz : std::nullopt;
     const auto down = ts ? ts->jumpDownHz : std::nullopt;
-    // Jump labels at different heights so both read when the hysteresis is narrow.
+    // Jump labels at different heights so both read when the hysteresis is narrow; their tops
+    // inside the axes.
     placeMarker(m_jumpDownLine, m_jumpDownText, down,
-                tr("jump down ↓ %1 Hz").arg(down.value_or(0), 0, 'g', 4), 0.04);
+                tr("jump down ↓ %1 Hz").arg(down.value_or(0), 0, 'g', 4), 0.02);
     placeMarker(m_jumpUpLine, m_jumpUpText, up, tr("jump up ↑ %1 Hz").arg(up.value_or(0), 0, 'g', 4),
-                0.12);
+                0.16);
     std::optional<double> onset;
     if (m_combinedData)
         onset = m_combinedData->summary.isolationOnsetHz;
     placeMarker(m_onsetLine, m_onsetText, onset,
-                tr("isolation from %1 Hz").arg(onset.value_or(0), 0, 'g', 4), 0.9);
+                tr("isolation from %1 Hz").arg(onset.value_or(0), 0, 'g', 4), 0.97);
 
     QStringList status;
     if (!m_linearReason.isEmpty())
@@ -401,6 +410,19 @@ void TransmissibilityView::redraw() {
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
+void TransmissibilityView::fit() {
+    if (!m_hasData)
+        return;
+    m_plot->xAxis->setRange(m_fLo, m_fHi);
+    // Every plotted point in view (the lowest T of a bistable design's curves included), T = 1
+    // always in view.
+    const double lo = std::min(m_tLo, 0.8), hi = std::max(m_tHi, 1.2);
+    if (m_db)
+        m_plot->yAxis->setRange(toDb(lo) - 3, toDb(hi) + 3);
+    else
+        m_plot->yAxis->setRange(lo / 1.5, hi * 1.8);
+}
+
 void TransmissibilityView::placeMarker(QCPItemStraightLine* line, QCPItemText* text,
                                        std::optional<double> fHz, const QString& label,
                                        double yFraction) {
@@ -411,8 +433,17 @@ void TransmissibilityView::placeMarker(QCPItemStraightLine* line, QCPItemText* t
         return;
     line->point1->setCoords(*fHz, 0);
     line->point2->setCoords(*fHz, 1);
-    text->position->setCoords(*fHz * 1.03, yFraction);
     text->setText(label);
+    // Right of the line, or left of it where the label would run past the axes ("jump u").
+    const QMargins pad = text->padding();
+    const double width = QFontMetricsF(text->font()).horizontalAdvance(label) + pad.left() +
+                         pad.right() + 2;
+    const double x = m_plot->xAxis->coordToPixel(*fHz);
+    const bool left = x + 4 + width > m_plot->axisRect()->right();
+    // Near the bottom the label hangs above its point, elsewhere below it.
+    const Qt::Alignment v = yFraction > 0.5 ? Qt::AlignBottom : Qt::AlignTop;
+    text->setPositionAlignment((left ? Qt::AlignRight : Qt::AlignLeft) | v);
+    text->position->setCoords(left ? *fHz / 1.03 : *fHz * 1.03, yFraction);
 }
 
 QString TransmissibilityView::readoutAt(double f) const {
@@ -436,19 +467,47 @@ QString TransmissibilityView::readoutAt(double f) const {
 }
 
 QString TransmissibilityView::statusText() const { return m_status->text(); }
+QString TransmissibilityView::readoutText() const { return m_readout->text(); }
+
+std::optional<double> TransmissibilityView::frequencyAt(const QPointF& pixel) const {
+    const double f = m_plot->xAxis->pixelToCoord(pixel.x());
+    if (!(f > 0) || !std::isfinite(f) || !m_plot->axisRect()->rect().contains(pixel.toPoint()))
+        return std::nullopt;
+    return f;
+}
 
 void TransmissibilityView::onMouseMove(QMouseEvent* e) {
-    const double f = m_plot->xAxis->pixelToCoord(e->position().x());
-    if (!(f > 0) || !m_plot->axisRect()->rect().contains(e->position().toPoint())) {
+    // Hover previews T under the cursor; the "T at" box keeps what was clicked.
+    const auto f = e->buttons() == Qt::NoButton ? frequencyAt(e->position()) : std::nullopt;
+    if (!f) {
         m_cursorLine->setVisible(false);
         m_readout->setText(readoutAt(m_evalFreq->value()));
     } else {
         m_cursorLine->setVisible(true);
-        m_cursorLine->point1->setCoords(f, 0);
-        m_cursorLine->point2->setCoords(f, 1);
-        m_readout->setText(readoutAt(f));
+        m_cursorLine->point1->setCoords(*f, 0);
+        m_cursorLine->point2->setCoords(*f, 1);
+        m_readout->setText(readoutAt(*f));
     }
     m_plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void TransmissibilityView::onMousePress(QMouseEvent* e) {
+    m_leftPressed = e->button() == Qt::LeftButton;
+    m_pressPos = e->position();
+    // A right-click picks the frequency too (before its menu opens), so the readout and the
+    // "T at" box never disagree.
+    if (e->button() == Qt::RightButton)
+        if (const auto f = frequencyAt(e->position()))
+            m_evalFreq->setValue(units::roundSignificant(*f, 3));
+}
+
+void TransmissibilityView::onMouseRelease(QMouseEvent* e) {
+    // A left click (not a pan) sets the frequency of the "T at" box.
+    if (m_leftPressed && e->button() == Qt::LeftButton &&
+        (e->position() - m_pressPos).manhattanLength() <= 3)
+        if (const auto f = frequencyAt(e->position()))
+            m_evalFreq->setValue(units::roundSignificant(*f, 3));
+    m_leftPressed = false;
 }
 
 } // namespace isolab

@@ -22,6 +22,7 @@ class QSpinBox;
 
 namespace isolab {
 
+class AutoRange;
 class ValueSpinBox;
 
 class TransmissibilityView : public QWidget {
@@ -53,6 +54,8 @@ public:
     /// The readout text for a frequency (what the cursor shows).
     QString readoutAt(double fHz) const;
     QString statusText() const;
+    /// The readout line under the plot (T at the cursor, else at the "T at" frequency).
+    QString readoutText() const;
     QCustomPlot* plot() const { return m_plot; }
 
 signals:
@@ -66,10 +69,20 @@ signals:
 private:
     void redraw();
     void onMouseMove(QMouseEvent* e);
+    void onMousePress(QMouseEvent* e);
+    void onMouseRelease(QMouseEvent* e);
+    /// The frequency under a pixel of the plot, or nullopt outside the axes.
+    std::optional<double> frequencyAt(const QPointF& pixel) const;
+    void fit();
     void placeMarker(QCPItemStraightLine* line, QCPItemText* text, std::optional<double> fHz,
                      const QString& label, double yFraction);
 
     QCustomPlot* m_plot;
+    AutoRange* m_autoRange = nullptr;
+    QPointF m_pressPos;
+    bool m_leftPressed = false;
+    double m_fLo = 0, m_fHi = 0, m_tLo = 0, m_tHi = 0; ///< data extent (linear T), for the fit
+    bool m_hasData = false;
     QCPGraph* m_original = nullptr;
     QCPGraph* m_combined;
     QCPGraph* m_up;

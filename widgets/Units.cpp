@@ -50,9 +50,22 @@ DisplayUnit forQuantity(Quantity q, Coordinate c) {
     return {QString(), 1.0};
 }
 
-QString format(double si, const DisplayUnit& u, int digits) {
+double resolution(const Design& d) { return 1e-6 * std::abs(d.range[1] - d.range[0]); }
+
+double roundSignificant(double v, int digits) {
+    if (v == 0.0 || !std::isfinite(v))
+        return v;
+    const int e = static_cast<int>(std::floor(std::log10(std::abs(v))));
+    const double scale = std::pow(10.0, digits - 1 - e);
+    const double r = std::round(v * scale) / scale;
+    return std::isfinite(r) ? r : v;
+}
+
+QString format(double si, const DisplayUnit& u, int digits, double zeroBelow) {
     if (!std::isfinite(si))
         return QStringLiteral("—");
+    if (std::abs(si) < zeroBelow)
+        si = 0.0;
     const double v = si * u.factor;
     // Significant digits with trailing zeros kept ("1.000 Hz", not "1 Hz"): the digits shown
     // say how many are meant.

@@ -24,6 +24,10 @@ void finish(QCustomPlot* p) {
             p->graph(i)->removeFromLegend();
     // Legend in a row under the axes (never over a curve or a marker label), as in print.
     if (p->legend->visible() && p->legend->itemCount() > 0) {
+        // A view that shows its legend in a row above the axes: empty that row first, so the
+        // axis rect is (0, 0) again.
+        if (p->legend->layout() == p->plotLayout() && p->plotLayout()->take(p->legend))
+            p->plotLayout()->simplify();
         auto* row = new QCPLayoutGrid;
         p->plotLayout()->addElement(1, 0, row); // the axis rect is (0, 0)
         row->setMargins(QMargins(0, 0, 0, 0));

@@ -7,6 +7,7 @@
 #include "Project.h"
 #include "ProjectFile.h"
 #include "ResultsPanel.h"
+#include "Units.h"
 #include "docks/DesignTreeDock.h"
 #include "docks/ParameterDock.h"
 #include "model/ParamPath.hpp"
@@ -43,6 +44,11 @@ private slots:
         const QString fn0 = w.resultsPanel()->text("fn");
         const auto total0 = w.runner()->cheap()->curves.total.U;
         const QPoint p0 = ed->handlePixel(0).toPoint();
+        // Where the pointer will be 40 px below the press, in plotted energy (the view does not
+        // move during a drag).
+        const QCPAxis* ya = ed->plot()->yAxis;
+        const double y0 = ya->pixelToCoord(ed->handlePixel(0).y());
+        const double target = y0 + ya->pixelToCoord(p0.y() + 40) - ya->pixelToCoord(p0.y());
         QWidget* surface = ed->plot();
         QTest::mousePress(surface, Qt::LeftButton, Qt::NoModifier, p0);
         QVERIFY(ed->isDragging());
@@ -64,7 +70,9 @@ private slots:
         QCOMPARE(w.project()->undoStack()->count(), 1);
         const double k1 = stiffness(w.project());
         QVERIFY2(k1 > k0, qPrintable(QString("%1 -> %2").arg(k0).arg(k1)));
-        QVERIFY(std::abs(k1 / k0 - std::exp2(40.0 / 160.0)) < 1e-9);
+        // The added potential is proportional to the stiffness: the drag scales it so the curve
+        // follows the pointer at the handle, and the value is rounded to 3 significant digits.
+        QCOMPARE(k1, units::roundSignificant(k0 * target / y0, 3));
         QVERIFY(w.resultsPanel()->text("fn") != fn0);
         w.project()->undoStack()->undo();
         QCOMPARE(stiffness(w.project()), k0); // exact value restored
