@@ -76,7 +76,11 @@ FnAmplitudeView::FnAmplitudeView(QWidget* parent) : QWidget(parent), m_plot(make
     m_linear->setName(tr("linear fn"));
     m_plot->yAxis->setLabel(tr("fn (Hz)"));
     m_plot->legend->setVisible(true);
-    m_plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignRight);
+    QFont lf = m_plot->legend->font();
+    lf.setPointSizeF(8);
+    m_plot->legend->setFont(lf);
+    // Above the axes: inside, the rising fn curve ran under it.
+    plot::legendAbove(m_plot, 2);
     m_autoRange = new AutoRange(m_plot, [this] {
         m_plot->rescaleAxes();
         QCPRange r = m_plot->yAxis->range();

@@ -35,8 +35,8 @@ void legendAbove(QCustomPlot* plot, int columns) {
     plot->plotLayout()->insertRow(0);
     plot->plotLayout()->addElement(0, 0, legend);
     plot->plotLayout()->setRowStretchFactor(0, 0.001);
-    legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
     legend->setWrap(columns);
+    legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true); // rearranges with the wrap
     legend->setBorderPen(Qt::NoPen);
     legend->setBrush(Qt::NoBrush);
     legend->setMargins(QMargins(4, 2, 4, 0));

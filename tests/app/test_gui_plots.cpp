@@ -411,6 +411,25 @@ private slots:
         QCustomPlot* fs = w->forceStiffnessView()->plot();
         fs->replot();
         QVERIFY(!fs->legend->outerRect().intersects(fs->axisRect()->rect()));
+        // Every entry whole, side by side without overlap ("Stiffness K (total" was cut).
+        for (QCustomPlot* plot : {fs, w->fnAmplitudeView()->plot()}) {
+            plot->replot();
+            QList<QRect> seen;
+            for (QCPLayoutElement* e : plot->legend->elements(false)) {
+                if (!e)
+                    continue; // an empty cell of the grid
+                const QRect r = e->outerRect();
+                QVERIFY(plot->rect().contains(r));
+                QVERIFY(!r.intersects(plot->axisRect()->rect()));
+                for (const QRect& o : seen)
+                    QVERIFY(!r.intersects(o));
+                seen << r;
+            }
+            int entries = 0; // itemCount() counts the grid's cells, empty ones too
+            for (int g = 0; g < plot->graphCount(); ++g)
+                entries += plot->legend->itemWithPlottable(plot->graph(g)) != nullptr;
+            QCOMPARE(seen.size(), entries);
+        }
         SweepView* sv = w->analysisDocks()->sweepView();
         sv->setMode(SweepView::Mode::Load);
         QSignalSpy loaded(w->analysisDocks()->expensiveRunner(), &ExpensiveRunner::loadFinished);
