@@ -2,6 +2,7 @@
 
 #include "Project.h"
 #include "model/Catalogue.hpp"
+#include "model/ElementDefaults.hpp"
 
 #include <QHeaderView>
 #include <QInputDialog>
@@ -178,7 +179,7 @@ void DesignTreeDock::select(const DesignSelection& s) {
 
 void DesignTreeDock::addElement(bool added, const QString& type) {
     Design d = m_project->committedDesign();
-    ElementData e = defaultElement(type.toStdString());
+    ElementData e = defaultElementFor(type.toStdString(), d, added); // valid in this design
     auto& list = added ? d.added : d.original;
     // A second "balance" would be ambiguous: the new element gets fixed values instead.
     bool hasBalance = false;
