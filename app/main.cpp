@@ -15,6 +15,8 @@
 #include <QMessageBox>
 #include <QTimer>
 
+#include <cstdlib>
+
 namespace isolab {
 void initResources();
 }
@@ -44,26 +46,38 @@ int main(int argc, char** argv) {
     }
 
     // GUI: isolab [FILE] or isolab --screenshot OUT.png [FILE]
-    QString screenshot, file;
-    for (int i = 1; i < args.size(); ++i) {
-        if (args[i] == QLatin1String("--screenshot") && i + 1 < args.size())
-            screenshot = args[++i];
-        else if (!args[i].startsWith(QLatin1String("--")))
-            file = args[i];
-    }
-    // A bare word that is neither a file nor an example is a mistyped sub-command, not a design
-    // to open in a window.
-    if (!file.isEmpty() && !file.startsWith(QLatin1String("example:")) && !QFileInfo::exists(file) &&
-        !file.contains('.') && !file.contains('/')) {
-        QTextStream(stderr) << "isolab: unknown command \"" << file << "\" (see isolab --help)\n";
+    const isolab::cli::GuiArgs gui = isolab::cli::parseGuiArgs(args);
+    if (!gui.error.isEmpty()) {
+        QTextStream(stderr) << gui.error << "\n";
         return 2;
     }
+    const QString screenshot = gui.screenshot, file = gui.file;
+    if (!screenshot.isEmpty())
+        isolab::cli::useOffscreenPlatform(); // a screenshot needs no display
+    if (const QString why = isolab::cli::missingDisplayReason(); !why.isEmpty()) {
+        QTextStream(stderr) << why << "\n";
+        return 2;
+    }
+    // A display that is named but cannot be reached makes Qt's platform plugin fail with a fatal
+    // message, which aborts: say so and exit 2 instead (bad environment, not a crash).
+    static QtMessageHandler previousHandler = nullptr;
+    previousHandler = qInstallMessageHandler(
+        [](QtMsgType type, const QMessageLogContext& ctx, const QString& msg) {
+            if (type == QtFatalMsg) {
+                QTextStream(stderr) << "isolab: cannot open the window: " << msg.trimmed()
+                                    << "\n";
+                std::_Exit(2);
+            }
+            if (previousHandler)
+                previousHandler(type, ctx, msg);
+        });
     QApplication app(argc, argv);
     QApplication::setApplicationName("Isolab");
     QApplication::setOrganizationName("Isolab");
     QApplication::setApplicationVersion(ISOLAB_VERSION);
     QGuiApplication::setDesktopFileName(QStringLiteral("isolab"));
     QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/isolab.svg")));
+    qInstallMessageHandler(previousHandler);
 
     isolab::MainWindow w(nullptr, screenshot.isEmpty() && file.isEmpty());
     const bool recovered = w.project()->isDirty();

@@ -5,6 +5,8 @@
 #include "cli/ReportCommand.h"
 #include "model/Design.hpp"
 
+#include <QFileInfo>
+
 #include <exception>
 
 namespace isolab::cli {
@@ -41,6 +43,64 @@ bool isHeadless(const QStringList& args) {
         if (c.name == a)
             return true;
     return false;
+}
+
+GuiArgs parseGuiArgs(const QStringList& args) {
+    GuiArgs g;
+    // Qt's own options that take a value (QGuiApplication/QApplication consume them).
+    static const QStringList qtValueOptions = {"-platform", "-platformpluginpath", "-platformtheme",
+                                               "-plugin", "-qwindowgeometry", "-qwindowtitle",
+                                               "-qwindowicon", "-style", "-stylesheet",
+                                               "-display", "-geometry", "-session"};
+    QStringList words;
+    for (int i = 1; i < args.size(); ++i) {
+        const QString& a = args[i];
+        if (a == QLatin1String("--screenshot")) {
+            if (i + 1 >= args.size()) {
+                g.error = QStringLiteral("isolab: --screenshot needs a file name (see isolab --help)");
+                return g;
+            }
+            g.screenshot = args[++i];
+        } else if (qtValueOptions.contains(a)) {
+            ++i;
+        } else if (!a.startsWith(QLatin1Char('-'))) {
+            words << a;
+        }
+    }
+    if (words.isEmpty())
+        return g;
+    const QString& first = words.front();
+    const bool isDesign = first.startsWith(QLatin1String("example:")) || QFileInfo::exists(first);
+    // A bare word (no folder, no extension) that names no file is a command, perhaps of a newer
+    // version; so is any word that does not name a design when more words follow it.
+    const bool looksLikePath = first.contains(QLatin1Char('.')) || first.contains(QLatin1Char('/'));
+    if (!isDesign && (!looksLikePath || words.size() > 1)) {
+        g.error = QStringLiteral("isolab: unknown command \"%1\" (see isolab --help)").arg(first);
+        return g;
+    }
+    if (words.size() > 1) {
+        g.error = QStringLiteral("isolab: the window opens one FILE, got %1 (\"%2\" …)")
+                      .arg(words.size())
+                      .arg(words[1]);
+        return g;
+    }
+    g.file = first;
+    return g;
+}
+
+QString missingDisplayReason() {
+#if defined(Q_OS_UNIX) && !defined(Q_OS_MACOS)
+    const QByteArray platform = qgetenv("QT_QPA_PLATFORM");
+    if (!platform.isEmpty() && !platform.startsWith("xcb") && !platform.startsWith("wayland"))
+        return {}; // offscreen, vnc, eglfs…: no display server needed
+    const bool x11 = !qEnvironmentVariableIsEmpty("DISPLAY");
+    const bool wayland = !qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY");
+    if ((platform.startsWith("xcb") && !x11) || (platform.startsWith("wayland") && !wayland) ||
+        (!x11 && !wayland))
+        return QStringLiteral("isolab: no display to open the window on (DISPLAY is not set); "
+                              "the sub-commands run without one (see isolab --help)");
+#endif
+    return {};
 }
 
 QString versionText() { return QStringLiteral("isolab " ISOLAB_VERSION); }

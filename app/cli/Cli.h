@@ -32,6 +32,21 @@ bool isHeadless(const QStringList& args);
 /// Runs a headless invocation; args[0] is the program name.
 int run(const QStringList& args, Io& io);
 
+/// What a GUI invocation asks for: `isolab [--screenshot OUT.png] [FILE]`.
+struct GuiArgs {
+    QString screenshot;
+    QString file;  ///< empty: the default example
+    QString error; ///< not empty: bad usage (exit 2), the one-line message to print
+};
+/// Parses an invocation that isHeadless() did not claim. The first word that is not an option
+/// must be a design (an existing file, `example:NAME`, or a path-like name for the GUI to
+/// report): any other word is an unknown command, whatever follows it.
+GuiArgs parseGuiArgs(const QStringList& args);
+
+/// Why the GUI cannot start here (no display to connect to), or empty. Checked before the
+/// QApplication is made, which would abort the process.
+QString missingDisplayReason();
+
 QString versionText();
 QString helpText();
 
