@@ -140,6 +140,11 @@ public:
                 newPage();
                 continue; // retry on a fresh page
             }
+            if (best && to < n && n - to < 2 && to - from >= 3) {
+                // No widow: a continuation never holds a single row alone.
+                --to;
+                best = document(html(from, to, first, false));
+            }
             if (!best) { // a single row taller than a page: place it anyway
                 to = std::min(n, from + 1);
                 best = document(html(from, to, first, to == n));
@@ -220,16 +225,21 @@ bool ReportWriter::write(const QString& pdfPath, QString* error) {
     const int figH = qRound(mm(96));
     std::vector<report::Figure> figures = report::buildFigures(m_data, figW, figH);
     if (!figures.empty()) {
-        flow.newPage();
-        flow.addHtml(QStringLiteral("<h2>%1&nbsp;&nbsp;Figures</h2>").arg(section), 0);
+        // The figures follow the tables on the same page when there is room (a page break here
+        // left a page holding a short table alone); the heading stays with the first figure.
+        std::vector<std::shared_ptr<Block>> blocks;
         for (std::size_t i = 0; i < figures.size(); ++i) {
             auto b = std::make_shared<Block>();
             b->figure = &figures[i];
             b->doc = flow.document(QStringLiteral("<p class=\"caption\"><b>Figure %1.</b> %2</p>")
                                        .arg(i + 1)
                                        .arg(figures[i].caption.toHtmlEscaped()));
-            flow.add(b, mm(7));
+            blocks.push_back(std::move(b));
         }
+        flow.addHtml(QStringLiteral("<h2>%1&nbsp;&nbsp;Figures</h2>").arg(section), mm(8),
+                     mm(3) + blocks.front()->height());
+        for (std::size_t i = 0; i < blocks.size(); ++i)
+            flow.add(blocks[i], i == 0 ? mm(3) : mm(7));
     }
     m_pages = flow.pages();
 

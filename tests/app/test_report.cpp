@@ -36,6 +36,35 @@ int pdfPages(const QString& pdf) {
     return m.hasMatch() ? m.captured(1).toInt() : -1;
 }
 
+/// For each page, how far down its text reaches (0 top … 1 bottom), the running foot left out.
+QList<double> pageFill(const QString& pdf) {
+    const QString xml = tool("pdftotext", {"-bbox", pdf, "-"});
+    QList<double> out;
+    static const QRegularExpression page(R"re(<page width="[\d.]+" height="([\d.]+)">)re");
+    static const QRegularExpression word(
+        R"re(<word xMin="[\d.]+" yMin="[\d.]+" xMax="[\d.]+" yMax="([\d.]+)">)re");
+    auto pages = page.globalMatch(xml);
+    QList<qsizetype> starts;
+    QList<double> heights;
+    while (pages.hasNext()) {
+        const auto m = pages.next();
+        starts << m.capturedStart();
+        heights << m.captured(1).toDouble();
+    }
+    for (int i = 0; i < starts.size(); ++i) {
+        const qsizetype end = i + 1 < starts.size() ? starts[i + 1] : xml.size();
+        double lowest = 0;
+        auto words = word.globalMatch(xml.mid(starts[i], end - starts[i]));
+        while (words.hasNext()) {
+            const double y = words.next().captured(1).toDouble() / heights[i];
+            if (y < 0.93) // the foot (file, date, page number) sits below the content area
+                lowest = std::max(lowest, y);
+        }
+        out << lowest;
+    }
+    return out;
+}
+
 /// A Carrella three-spring quasi-zero-stiffness mount: 10 kg on 10 N/mm, two oblique springs
 /// taking 90 % of it away at the operating point (hardening: the sweeps jump).
 Design carrellaDesign() {
@@ -115,6 +144,14 @@ private:
         QVERIFY(!text.contains("inf ", Qt::CaseInsensitive));
         QVERIFY(text.contains(QStringLiteral("Page %1 of %1").arg(pages)));
 
+        // No page but the last is left mostly empty (a page holding one short table alone).
+        const QList<double> fill = pageFill(pdf);
+        QCOMPARE(fill.size(), pages);
+        for (int i = 0; i + 1 < pages; ++i)
+            QVERIFY2(fill[i] > 0.6, qPrintable(QString("page %1 ends at %2 of its height")
+                                                   .arg(i + 1)
+                                                   .arg(fill[i], 0, 'f', 2)));
+
         // Vector plots: not one raster image anywhere in the file.
         const QString images = tool("pdfimages", {"-list", pdf});
         const QStringList lines = images.split('\n', Qt::SkipEmptyParts);
@@ -138,7 +175,7 @@ private slots:
 
     void carrellaQzsExample() {
         const ProjectDocument doc = ProjectFile::read("example:carrella-qzs");
-        check(doc.design, doc.sourceName, "carrella-qzs.pdf", 5);
+        check(doc.design, doc.sourceName, "carrella-qzs.pdf", 4); // 5 before: page 2 held one table
     }
 
     void ownQzsDesign() { check(carrellaDesign(), "qzs-mount.isolab", "qzs-mount.pdf", 4); }
