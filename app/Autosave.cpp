@@ -67,7 +67,7 @@ bool Autosave::saveNow() {
     // Remember where it came from, so recovery can offer the original name.
     QSaveFile meta(m_sessionFile + QStringLiteral(".origin"));
     if (meta.open(QIODevice::WriteOnly)) {
-        meta.write(m_project->filePath().toUtf8());
+        meta.write(m_project->origin().toUtf8()); // a path, or example:NAME
         meta.commit();
     }
     emit autosaved(m_sessionFile);

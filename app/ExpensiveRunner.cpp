@@ -29,6 +29,24 @@ Progress postingProgress(ExpensiveRunner* runner, quint64 generation,
     };
     return p;
 }
+
+/// The part of a design the time-domain sweep depends on: names, titles and unknown keys of
+/// the file are not physics.
+void stripNames(std::vector<ElementData>& list) {
+    for (ElementData& e : list) {
+        e.name.clear();
+        e.extra.clear();
+        stripNames(e.children);
+    }
+}
+Design dependsOn(Design d) {
+    d.title.clear();
+    d.description.clear();
+    d.extra.clear();
+    stripNames(d.original);
+    stripNames(d.added);
+    return d;
+}
 } // namespace
 
 ExpensiveRunner::ExpensiveRunner(Project* project, QObject* parent)
@@ -59,23 +77,43 @@ void ExpensiveRunner::setTimeDomainEnabled(bool on) {
     } else {
         cancel();
         m_debounce.stop();
+        invalidate(); // switched on again, it computes afresh
     }
 }
 
-void ExpensiveRunner::schedule() {
+void ExpensiveRunner::invalidate() {
     ++m_generation; // whatever is running now is stale
     if (m_cancel)
         m_cancel->store(true);
     m_running = false;
     m_result.reset();
-    if (!m_enabled) {
-        emit timeInvalidated(tr("time domain off"));
+    m_held.reset();
+    m_key.reset();
+}
+
+void ExpensiveRunner::schedule() {
+    if (m_project->isPreviewing()) {
+        // Never during a drag: the release commits and schedules again. A finished result is
+        // put aside (Esc brings its design back); a running job stops, the drag needs the CPU.
+        m_debounce.stop();
+        if (m_running)
+            invalidate();
+        else if (m_result)
+            m_held = std::move(m_result);
+        emit timeInvalidated(tr("time domain: waiting for the drag to end"));
         return;
     }
-    if (m_project->isPreviewing()) {
-        // Never during a drag: the release commits and schedules again.
-        m_debounce.stop();
-        emit timeInvalidated(tr("time domain: waiting for the drag to end"));
+    if (m_enabled && m_key && *m_key == dependsOn(m_project->design())) {
+        // Nothing the sweep depends on changed (a rename, a cancelled drag): keep it.
+        if (m_held)
+            m_result = std::move(m_held);
+        if (m_result)
+            emit timeFinished(m_result);
+        return;
+    }
+    invalidate();
+    if (!m_enabled) {
+        emit timeInvalidated(tr("time domain off"));
         return;
     }
     emit timeInvalidated(tr("time domain: starting…"));
@@ -83,10 +121,7 @@ void ExpensiveRunner::schedule() {
 }
 
 void ExpensiveRunner::startNow() {
-    ++m_generation;
-    if (m_cancel)
-        m_cancel->store(true);
-    m_result.reset();
+    invalidate();
     m_debounce.stop();
     start();
 }
@@ -103,6 +138,7 @@ void ExpensiveRunner::start() {
     reap();
     const quint64 gen = m_generation;
     const Design design = m_project->design();
+    m_key = dependsOn(design);
     auto flag = std::make_shared<std::atomic<bool>>(false);
     m_cancel = flag;
     m_running = true;

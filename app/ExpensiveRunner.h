@@ -14,6 +14,7 @@
 
 #include <atomic>
 #include <memory>
+#include <optional>
 
 class QFutureWatcherBase;
 
@@ -74,6 +75,8 @@ signals:
 
 private:
     void start();
+    /// Drops the result and abandons the running job (the design it was for is gone).
+    void invalidate();
     template <class T, class Fn, class Done>
     void launchStudy(Fn fn, Done done);
     void reap();
@@ -85,6 +88,11 @@ private:
     quint64 m_generation = 0;
     std::shared_ptr<std::atomic<bool>> m_cancel;
     std::shared_ptr<const TimeFrfRun> m_result;
+    /// What the running job or m_result was computed from (names and titles stripped): a
+    /// design change that leaves it equal (a rename) restarts nothing.
+    std::optional<Design> m_key;
+    /// The finished result put aside during a drag, shown again when the drag is cancelled.
+    std::shared_ptr<const TimeFrfRun> m_held;
     int m_jobsStarted = 0;
 
     bool m_studyRunning = false;

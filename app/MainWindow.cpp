@@ -3,6 +3,7 @@
 #include "AnalysisRunner.h"
 #include "Autosave.h"
 #include "CurveViews.h"
+#include "DesignText.h"
 #include "Handles.h"
 #include "PlotExport.h"
 #include "PotentialEditor.h"
@@ -24,20 +25,34 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
 #include <qcustomplot.h>
 #include <QUndoStack>
 
+#include <optional>
+
 namespace isolab {
 
 namespace {
 constexpr int kMaxRecent = 8;
 const char* kFileFilter = QT_TRANSLATE_NOOP("MainWindow", "Isolab projects (*.isolab);;All files (*)");
+
+/// The platform's bindings for a standard key, plus the common one when the platform lacks it
+/// (the generic Unix theme binds neither Ctrl+Y nor Ctrl+Shift+S).
+QList<QKeySequence> withFallback(QKeySequence::StandardKey key, QKeyCombination common) {
+    QList<QKeySequence> keys = QKeySequence::keyBindings(key);
+    if (!keys.contains(QKeySequence(common)))
+        keys.append(QKeySequence(common));
+    return keys;
+}
 } // namespace
 
 MainWindow::MainWindow(QWidget* parent, bool askRecovery) : QMainWindow(parent) {
@@ -66,9 +81,7 @@ MainWindow::MainWindow(QWidget* parent, bool askRecovery) : QMainWindow(parent) 
     connect(m_editor, &PotentialEditor::dragCancelled, m_project, &Project::cancelPreview);
 
     resize(1400, 900);
-    QSettings s;
-    restoreGeometry(s.value("window/geometry").toByteArray());
-    restoreState(s.value("window/state").toByteArray());
+    restoreLayout();
     rebuildRecentMenu();
     updateTitle();
     if (askRecovery)
@@ -106,8 +119,28 @@ void MainWindow::buildDocks() {
     PlotExport::installContextMenu(m_editor->plot(), QStringLiteral("potentials"));
     PlotExport::installContextMenu(m_forceView->plot(), QStringLiteral("force-stiffness"));
     PlotExport::installContextMenu(m_fnView->plot(), QStringLiteral("fn-vs-amplitude"));
+    makeDocksShrinkable();
     resizeDocks({m_tree, m_params}, {260, 520}, Qt::Vertical);
-    resizeDocks({m_tree, resultsDock}, {330, 360}, Qt::Horizontal);
+    resizeDocks({m_tree, resultsDock}, {300, 330}, Qt::Horizontal);
+    // On a short screen the results scroll rather than squeezing the two plots under them.
+    resizeDocks({resultsDock, forceDock, fnDock}, {320, 240, 240}, Qt::Vertical);
+}
+
+void MainWindow::makeDocksShrinkable() {
+    // The docks' contents stacked up to a minimum window of 1149×829 (results rows, plots,
+    // the studies' controls): wrapped in scroll areas they give way on a small screen and
+    // scroll only when it is really tight. The tree and the parameter panel scroll themselves.
+    for (QDockWidget* d : findChildren<QDockWidget*>()) {
+        if (d == m_tree || d == m_params || qobject_cast<QScrollArea*>(d->widget()))
+            continue;
+        QWidget* content = d->widget();
+        auto* area = new QScrollArea(d);
+        area->setObjectName(d->objectName() + QStringLiteral("Scroll"));
+        area->setFrameShape(QFrame::NoFrame);
+        area->setWidgetResizable(true);
+        area->setWidget(content);
+        d->setWidget(area);
+    }
 }
 
 void MainWindow::buildActions() {
@@ -130,7 +163,8 @@ void MainWindow::buildActions() {
     m_recentMenu = file->addMenu(tr("Open &Recent"));
     file->addSeparator();
     file->addAction(tr("&Save"), this, &MainWindow::save)->setShortcut(QKeySequence::Save);
-    file->addAction(tr("Save &As…"), this, &MainWindow::saveAs)->setShortcut(QKeySequence::SaveAs);
+    file->addAction(tr("Save &As…"), this, &MainWindow::saveAs)
+        ->setShortcuts(withFallback(QKeySequence::SaveAs, Qt::CTRL | Qt::SHIFT | Qt::Key_S));
     file->addAction(tr("Re&vert"), this, &MainWindow::revert);
     file->addSeparator();
     buildExportMenus(file);
@@ -148,7 +182,8 @@ void MainWindow::buildActions() {
     QAction* undo = m_project->undoStack()->createUndoAction(this, tr("&Undo"));
     undo->setShortcut(QKeySequence::Undo);
     QAction* redo = m_project->undoStack()->createRedoAction(this, tr("&Redo"));
-    redo->setShortcut(QKeySequence::Redo);
+    // Linux themes bind Redo to Ctrl+Shift+Z only; Ctrl+Y is what most users press.
+    redo->setShortcuts(withFallback(QKeySequence::Redo, Qt::CTRL | Qt::Key_Y));
     edit->addAction(undo);
     edit->addAction(redo);
 
@@ -156,8 +191,12 @@ void MainWindow::buildActions() {
     m_viewMenu->addAction(tr("&Fit potential plot"), m_editor, &PotentialEditor::fitView)
         ->setShortcut(Qt::Key_F);
     m_viewMenu->addSeparator();
-    for (QDockWidget* d : findChildren<QDockWidget*>())
-        m_viewMenu->addAction(d->toggleViewAction());
+    for (QDockWidget* d : findChildren<QDockWidget*>()) {
+        // A menu reads '&' as a mnemonic marker: "Force & stiffness" must be written "&&".
+        QAction* toggle = d->toggleViewAction();
+        toggle->setText(d->windowTitle().replace(QLatin1Char('&'), QStringLiteral("&&")));
+        m_viewMenu->addAction(toggle);
+    }
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About Isolab"), this, [this] {
@@ -218,8 +257,8 @@ void MainWindow::onCheapResults(const std::shared_ptr<const CheapResults>& r) {
     s.coordinate = c;
     s.excitationAmplitude = d.excitation.amplitude;
     if (!r->model) {
-        s.error = r->error;
-        m_editor->setMessage(r->error);
+        s.error = DesignText::displayError(r->error, d);
+        m_editor->setMessage(s.error);
         m_forceView->clear();
         m_fnView->clear();
         m_results->setSummary(s);
@@ -345,9 +384,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
         e->ignore();
         return;
     }
-    QSettings s;
-    s.setValue("window/geometry", saveGeometry());
-    s.setValue("window/state", saveState());
+    saveLayout();
     m_autosave->discard();
     e->accept();
 }
@@ -367,6 +404,30 @@ void MainWindow::dropEvent(QDropEvent* e) {
                 openFile(u.toLocalFile());
             return;
         }
+}
+
+void MainWindow::saveLayout() const {
+    QSettings s;
+    s.setValue("window/geometry", saveGeometry());
+    s.setValue("window/state", saveState());
+    s.setValue("window/size", size());
+}
+
+void MainWindow::restoreLayout() {
+    QSettings s;
+    // A layout that does not fit the screen it opens on (another monitor, or saved after the
+    // window ran away) would make the window unusable: start from the default one instead.
+    const QSize saved = s.value("window/size").toSize();
+    const QScreen* scr = screen();
+    const QSize avail = scr ? scr->availableSize() : QSize();
+    if (!saved.isValid() || (avail.isValid() && (saved.width() > avail.width() ||
+                                                 saved.height() > avail.height()))) {
+        if (avail.isValid())
+            resize(size().boundedTo(avail));
+        return;
+    }
+    restoreGeometry(s.value("window/geometry").toByteArray());
+    restoreState(s.value("window/state").toByteArray());
 }
 
 void MainWindow::addRecent(const QString& path) {
@@ -396,27 +457,47 @@ bool MainWindow::offerRecovery(bool autoAccept) {
     if (files.isEmpty())
         return false;
     const QString file = files.front();
-    bool accept = autoAccept;
-    if (!autoAccept)
-        accept = QMessageBox::question(this, tr("Recover design"),
-                                       tr("Isolab was not closed properly. An autosaved design "
-                                          "from %1 exists. Recover it?")
-                                           .arg(QFileInfo(file).lastModified().toString()),
-                                       QMessageBox::Yes | QMessageBox::No) == QMessageBox::Yes;
+    QString origin;
+    if (QFile f(file + QStringLiteral(".origin")); f.open(QIODevice::ReadOnly))
+        origin = QString::fromUtf8(f.readAll());
+    std::optional<ProjectDocument> doc;
+    QString readError;
+    try {
+        doc = ProjectFile::read(file);
+    } catch (const std::exception& e) {
+        readError = QString::fromUtf8(e.what());
+    }
     bool restored = false;
-    if (accept) {
-        try {
-            const ProjectDocument doc = ProjectFile::read(file);
-            QFile origin(file + QStringLiteral(".origin"));
-            QString originalPath;
-            if (origin.open(QIODevice::ReadOnly))
-                originalPath = QString::fromUtf8(origin.readAll());
-            m_project->reset(doc.design, originalPath, doc.view);
+    if (!doc) {
+        if (!autoAccept)
+            QMessageBox::warning(this, tr("Recovery failed"),
+                                 tr("Isolab was not closed properly, but its autosaved design "
+                                    "cannot be read:\n%1")
+                                     .arg(readError));
+    } else {
+        // Say which design it is: its file (or example) name, its title and when it was saved.
+        const QString name = Project::originDisplayName(origin);
+        const QString title = QString::fromStdString(doc->design.title);
+        const QString when = QLocale().toString(QFileInfo(file).lastModified(), QLocale::ShortFormat);
+        const QString what = title.isEmpty() ? tr("<b>%1</b>").arg(name.toHtmlEscaped())
+                                             : tr("<b>%1</b> (“%2”)")
+                                                   .arg(name.toHtmlEscaped(), title.toHtmlEscaped());
+        bool accept = autoAccept;
+        if (!autoAccept) {
+            QMessageBox box(QMessageBox::Question, tr("Recover design"),
+                            tr("Isolab was not closed properly. Unsaved changes to %1, "
+                               "autosaved at %2, can be recovered.<p>Recover them?")
+                                .arg(what, when),
+                            QMessageBox::Yes | QMessageBox::No, this);
+            box.setObjectName(QStringLiteral("RecoveryDialog"));
+            box.setDefaultButton(QMessageBox::Yes);
+            accept = box.exec() == QMessageBox::Yes;
+        }
+        if (accept) {
+            m_project->reset(doc->design, origin, doc->view);
             // Recovered work is unsaved work: mark it dirty so it is not lost again.
-            m_project->editDesign(doc.design, tr("Recovered design"));
+            m_project->editDesign(doc->design, tr("Recovered design"));
             restored = true;
-        } catch (const std::exception& e) {
-            QMessageBox::warning(this, tr("Recovery failed"), QString::fromUtf8(e.what()));
         }
     }
     for (const QString& f : files)

@@ -52,6 +52,7 @@ protected:
 
 private:
     void buildDocks();
+    void makeDocksShrinkable();
     void buildActions();
     void onCheapResults(const std::shared_ptr<const CheapResults>& r);
     void updateTitle();
@@ -64,6 +65,8 @@ private:
     void addRecent(const QString& path);
     void rebuildRecentMenu();
     void buildExportMenus(QMenu* file);
+    void saveLayout() const;
+    void restoreLayout();
 
     Project* m_project;
     AnalysisRunner* m_runner;

@@ -1,5 +1,6 @@
 #include "Project.h"
 
+#include "DesignText.h"
 #include "ProjectFile.h"
 #include "commands/SetParameterCommand.h"
 #include "model/Model.hpp"
@@ -29,11 +30,25 @@ Project::Project(QObject* parent) : QObject(parent), m_undo(new QUndoStack(this)
 
 Project::~Project() = default;
 
-QString Project::displayName() const {
+QString Project::parameterTitle(const QString& path) const {
+    return DesignText::parameterTitle(m_design, path);
+}
+
+QString Project::displayName() const { return originDisplayName(origin()); }
+
+QString Project::origin() const {
     if (!m_filePath.isEmpty())
-        return QFileInfo(m_filePath).fileName();
+        return m_filePath;
     if (!m_exampleName.isEmpty())
-        return m_exampleName + QStringLiteral(".isolab");
+        return QStringLiteral("example:") + m_exampleName;
+    return {};
+}
+
+QString Project::originDisplayName(const QString& origin) {
+    if (origin.startsWith(QStringLiteral("example:")))
+        return origin.mid(8) + QStringLiteral(".isolab");
+    if (!origin.isEmpty())
+        return QFileInfo(origin).fileName();
     return tr("Untitled.isolab");
 }
 
@@ -65,7 +80,7 @@ bool Project::setParameters(const QList<ParamChange>& changes, const QString& te
         }
     } catch (const DesignError& e) {
         if (error)
-            *error = QString::fromStdString(e.what());
+            *error = DesignText::displayError(QString::fromStdString(e.what()), m_design);
         emit designChanged(); // a preview may have been dropped
         return false;
     }
@@ -74,13 +89,13 @@ bool Project::setParameters(const QList<ParamChange>& changes, const QString& te
     QString why;
     if (!builds(candidate, &why) && builds(m_design, nullptr)) {
         if (error)
-            *error = why;
+            *error = DesignText::displayError(why, candidate);
         emit designChanged();
         return false;
     }
     QString name = text;
     if (name.isEmpty())
-        name = changes.size() == 1 ? tr("Set %1").arg(changes.front().path)
+        name = changes.size() == 1 ? tr("Set %1").arg(parameterTitle(changes.front().path))
                                    : tr("Set %1 parameters").arg(changes.size());
     m_undo->push(new SetParameterCommand(this, list, name));
     return true;
@@ -109,11 +124,12 @@ bool Project::setBalanced(const QString& path, bool balanced, QString* error) {
             ch.newValue = ch.oldValue;
         }
         m_undo->push(new SetParameterCommand(
-            this, {ch}, balanced ? tr("Balance %1").arg(path) : tr("Fix %1").arg(path)));
+            this, {ch},
+            (balanced ? tr("Balance %1") : tr("Fix %1")).arg(parameterTitle(path))));
         return true;
     } catch (const DesignError& e) {
         if (error)
-            *error = QString::fromStdString(e.what());
+            *error = DesignText::displayError(QString::fromStdString(e.what()), m_design);
         return false;
     }
 }
@@ -143,16 +159,30 @@ void Project::cancelPreview() {
 }
 
 bool Project::commitPreview(const QList<ParamChange>& changes, QString* error) {
-    return setParameters(changes, changes.size() == 1 ? tr("Drag %1").arg(changes.front().path)
-                                                      : tr("Drag handle"),
-                         error);
+    // Name what the drag changed (a two-way handle also reports the axis that did not move).
+    QStringList moved;
+    for (const ParamChange& c : changes) {
+        const std::string p = c.path.toStdString();
+        try {
+            if (isBalanced(m_design, p) || getParameter(m_design, p) != c.value)
+                moved << parameterTitle(c.path);
+        } catch (const DesignError&) {
+            moved << c.path; // setParameters reports it
+        }
+    }
+    QString text = tr("Drag handle");
+    if (moved.size() == 1)
+        text = tr("Drag %1").arg(moved.front());
+    else if (moved.size() == 2)
+        text = tr("Drag %1 and %2").arg(moved[0], moved[1]);
+    return setParameters(changes, text, error);
 }
 
 void Project::open(const QString& pathOrExample) {
     const ProjectDocument doc = ProjectFile::read(pathOrExample);
     const bool example = pathOrExample.startsWith(QStringLiteral("example:"));
-    reset(doc.design, example ? QString() : QFileInfo(pathOrExample).absoluteFilePath(), doc.view);
-    m_exampleName = example ? pathOrExample.mid(8) : QString();
+    reset(doc.design, example ? pathOrExample : QFileInfo(pathOrExample).absoluteFilePath(),
+          doc.view);
     m_warnings = doc.warnings;
     emit fileStateChanged();
 }
@@ -161,8 +191,9 @@ void Project::reset(const Design& design, const QString& path, const QJsonObject
     m_undo->clear();
     m_design = design;
     m_preview.reset();
-    m_filePath = path;
-    m_exampleName.clear();
+    const bool example = path.startsWith(QStringLiteral("example:"));
+    m_filePath = example ? QString() : path;
+    m_exampleName = example ? path.mid(8) : QString();
     m_view = view;
     m_warnings.clear();
     m_undo->setClean();

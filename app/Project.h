@@ -34,6 +34,12 @@ public:
     bool isUntitled() const { return m_filePath.isEmpty(); }
     QJsonObject view() const { return m_view; }
     QStringList loadWarnings() const { return m_warnings; }
+    /// Where the document came from: its file path, "example:NAME", or empty (new design).
+    QString origin() const;
+    /// The display name of an origin ("driver-seat.isolab" for a file or an example).
+    static QString originDisplayName(const QString& origin);
+    /// "seat spring: Stiffness": how undo texts and messages name the parameter at path.
+    QString parameterTitle(const QString& path) const;
 
     // ---- edits (each one undo step) -----------------------------------------------------
     /// Sets parameters (validated: a value that makes a valid design invalid is refused with
@@ -55,7 +61,8 @@ public:
     // ---- files ---------------------------------------------------------------------------
     /// Opens a path or "example:NAME"; throws ProjectFileError. Examples open untitled.
     void open(const QString& pathOrExample);
-    /// Replaces the document (new design): clean, untitled unless a path is given.
+    /// Replaces the document (new design): clean, untitled unless a path is given; an origin
+    /// "example:NAME" keeps it untitled but named after the example.
     void reset(const Design& design, const QString& path = {}, const QJsonObject& view = {});
     /// Atomic save; throws ProjectFileError. The document stays dirty when it fails.
     void save(const QString& path);

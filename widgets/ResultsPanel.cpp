@@ -11,6 +11,21 @@
 
 namespace isolab {
 
+namespace {
+/// Long text (a reason, a long number list) wraps inside the dock instead of widening it: a
+/// label's minimum width is otherwise its longest line, which pushes the window off the screen.
+/// The tooltip holds the whole text for a word too long for the width.
+void makeWrapping(QLabel* l) {
+    l->setWordWrap(true);
+    l->setMinimumWidth(40);
+    l->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+}
+void setWrappedText(QLabel* l, const QString& text) {
+    l->setText(text);
+    l->setToolTip(text.size() > 40 ? text : QString());
+}
+} // namespace
+
 ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent) {
     auto* lay = new QVBoxLayout(this);
     m_badge = new QLabel(this);
@@ -24,14 +39,14 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent) {
 
     m_comparison = new QLabel(this);
     m_comparison->setAlignment(Qt::AlignCenter);
-    m_comparison->setWordWrap(true);
+    makeWrapping(m_comparison);
     QFont cf = m_comparison->font();
     cf.setPointSizeF(cf.pointSizeF() * 1.1);
     m_comparison->setFont(cf);
     lay->addWidget(m_comparison);
 
     m_error = new QLabel(this);
-    m_error->setWordWrap(true);
+    makeWrapping(m_error);
     m_error->setStyleSheet(QStringLiteral("color: #cc0000;"));
     m_error->setVisible(false);
     lay->addWidget(m_error);
@@ -53,6 +68,7 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent) {
 QLabel* ResultsPanel::addRow(const QString& key, const QString& label) {
     auto* v = new QLabel(QStringLiteral("—"), this);
     v->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    makeWrapping(v);
     m_form->addRow(label + ":", v);
     m_rows.insert(key, v);
     return v;
@@ -62,7 +78,7 @@ void ResultsPanel::setExtraRow(const QString& key, const QString& label, const Q
     QLabel* l = m_rows.value(key);
     if (!l)
         l = addRow(key, label);
-    l->setText(value);
+    setWrappedText(l, value);
 }
 
 QString ResultsPanel::text(const QString& row) const {
@@ -78,7 +94,7 @@ QString ResultsPanel::text(const QString& row) const {
 
 void ResultsPanel::setSummary(const ResultsSummary& s) {
     m_error->setVisible(!s.error.isEmpty());
-    m_error->setText(s.error);
+    setWrappedText(m_error, s.error);
     const QString dash = QStringLiteral("—");
     if (!s.error.isEmpty()) {
         m_badge->setText(tr("INVALID"));
@@ -107,12 +123,12 @@ void ResultsPanel::setSummary(const ResultsSummary& s) {
     const units::DisplayUnit joule{QStringLiteral("J"), 1.0};
     if (st.operatingPoint) {
         const auto& op = *st.operatingPoint;
-        m_rows["q"]->setText(units::format(op.q, qu));
+        setWrappedText(m_rows["q"], units::format(op.q, qu));
         m_rows["stiffness"]->setText(units::format(op.stiffness, ku));
         m_rows["fn"]->setText(units::format(op.fnHz, hz));
     } else {
-        m_rows["q"]->setText(tr("none stable: %1")
-                                 .arg(QString::fromStdString(st.operatingPointReason)));
+        setWrappedText(m_rows["q"], tr("none stable: %1")
+                                        .arg(QString::fromStdString(st.operatingPointReason)));
         m_rows["stiffness"]->setText(dash);
         m_rows["fn"]->setText(dash);
     }

@@ -201,4 +201,58 @@ std::vector<std::string> parameterPaths(const Design& d) {
     return out;
 }
 
+ParameterDescription describeParameter(const Design& d, const std::string& path) {
+    Design copy = d;
+    ElementData* owner = nullptr;
+    std::string key;
+    locate(copy, path, &owner, &key); // validates the path
+    ParameterDescription out;
+    const auto segs = parse(path);
+    std::size_t pos = 0;
+    if (const ElementData* e = elementAt(copy, segs, pos, path)) {
+        const ElementType* t = findElementType(e->type);
+        out.element = !e->name.empty() ? e->name : t ? t->label : e->type;
+        if (owner) {
+            const ParamSpec* spec = t->param(key);
+            out.label = spec->label;
+            out.quantity = spec->quantity;
+        } else if (segs[pos].name == "center") {
+            out.label = "Centre";
+            out.quantity = Quantity::Length;
+            out.inQUnits = true;
+        } else {
+            out.label = "Constant " + segs.back().name;
+        }
+        return out;
+    }
+    struct Known {
+        const char* path;
+        const char* label;
+        Quantity quantity;
+        bool inQ;
+    };
+    static const Known known[] = {
+        {"gravity", "Gravity", Quantity::Dimensionless, false},
+        {"operating_point", "Operating point", Quantity::Length, true},
+        {"range[0]", "Range start", Quantity::Length, true},
+        {"range[1]", "Range end", Quantity::Length, true},
+        {"payload.mass", "Payload mass", Quantity::Mass, false},
+        {"payload.arm", "Payload arm", Quantity::Length, false},
+        {"damping.viscous", "Damping", Quantity::Dimensionless, false},
+        {"excitation.amplitude", "Excitation amplitude", Quantity::Length, true},
+        {"excitation.f_min", "Lowest frequency", Quantity::Dimensionless, false},
+        {"excitation.f_max", "Highest frequency", Quantity::Dimensionless, false},
+        {"added_recenter.step", "Ratchet step", Quantity::Length, true},
+    };
+    for (const Known& k : known)
+        if (path == k.path) {
+            out.label = k.label;
+            out.quantity = k.quantity;
+            out.inQUnits = k.inQ;
+            return out;
+        }
+    out.label = path;
+    return out;
+}
+
 } // namespace isolab

@@ -4,6 +4,7 @@
 /// "original[1].elements[0].stiffness", "added[0].center", "added[0].constants.k".
 /// Used by sweep, solve, the parameter panel and the drag handles.
 
+#include "model/Catalogue.hpp"
 #include "model/Design.hpp"
 
 #include <string>
@@ -22,5 +23,15 @@ void setBalance(Design& d, const std::string& path);
 bool isBalanced(const Design& d, const std::string& path);
 /// Every numeric parameter path of the design (for pickers).
 std::vector<std::string> parameterPaths(const Design& d);
+
+/// What a person calls the parameter at a path, for undo texts and messages.
+struct ParameterDescription {
+    std::string element;  ///< the element's name, else its type's label; empty for design keys
+    std::string label;    ///< "Span", "Payload mass", "Centre", "Constant k"
+    Quantity quantity = Quantity::Dimensionless; ///< for display units (Length = q units)
+    bool inQUnits = false; ///< a position along q (range, operating point, centre, amplitude)
+};
+/// Describes the parameter at path; throws DesignError when the path names nothing numeric.
+ParameterDescription describeParameter(const Design& d, const std::string& path);
 
 } // namespace isolab
