@@ -15,6 +15,7 @@
 #include "TransmissibilityView.h"
 #include "Units.h"
 #include "docks/AnalysisDocks.h"
+#include "docks/ComfortDock.h"
 #include "docks/DesignTreeDock.h"
 #include "docks/ParameterDock.h"
 
@@ -103,6 +104,9 @@ void MainWindow::buildDocks() {
     addDockWidget(Qt::RightDockWidgetArea, fnDock);
     // Transmissibility, free response and studies: tabs under the potential editor.
     m_analysis = new AnalysisDocks(this, m_project, m_runner, m_results);
+    // Comfort & criteria: one more tab beside them.
+    auto* comfort = new ComfortDock(this, m_project, m_runner);
+    tabifyDockWidget(m_analysis->docks().last(), comfort->dock());
     PlotExport::installContextMenu(m_editor->plot(), QStringLiteral("potentials"));
     PlotExport::installContextMenu(m_forceView->plot(), QStringLiteral("force-stiffness"));
     PlotExport::installContextMenu(m_fnView->plot(), QStringLiteral("fn-vs-amplitude"));

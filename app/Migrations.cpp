@@ -47,20 +47,26 @@ void v0to1(QJsonObject& root) {
     }
 }
 
+/// Version 1 → 2 only adds keys (SPEC §2: excitation.random, …): nothing to change.
+void v1to2(QJsonObject&) {}
+
 using Step = void (*)(QJsonObject&);
 /// steps[v] migrates version v to v + 1.
-constexpr std::array<Step, kCurrentVersion - kOldestVersion> steps = {&v0to1};
+constexpr std::array<Step, kCurrentVersion - kOldestVersion> steps = {&v0to1, &v1to2};
 
 } // namespace
 
 void migrate(QJsonObject& root, int fromVersion, QStringList& notes) {
     for (int v = fromVersion; v < kCurrentVersion; ++v) {
+        const QJsonObject before = root;
         steps[static_cast<std::size_t>(v - kOldestVersion)](root);
+        const bool changed = root != before;
         root.insert("version", v + 1);
-        notes << QStringLiteral("migrated from format version %1 to %2 (saving writes version %3)")
-                     .arg(v)
-                     .arg(v + 1)
-                     .arg(kCurrentVersion);
+        if (changed) // a step that only adds keys (1 → 2) is no news to the user
+            notes << QStringLiteral("migrated from format version %1 to %2 (saving writes the "
+                                    "new format)")
+                         .arg(v)
+                         .arg(v + 1);
     }
 }
 

@@ -8,8 +8,9 @@
 
 namespace isolab::Migrations {
 
-/// The version this program writes.
-inline constexpr int kCurrentVersion = 1;
+/// The newest version this program reads and writes (it writes version 1 when a design has no
+/// version-2 key, see ProjectFile::toJson).
+inline constexpr int kCurrentVersion = 2;
 /// The oldest version a migration exists from.
 inline constexpr int kOldestVersion = 0;
 

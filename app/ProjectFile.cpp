@@ -182,6 +182,32 @@ void writeSectionExtras(ObjectWriter& w, const Design& d, const std::string& sec
 
 void writeElementFull(QByteArray& out, const ElementData& e);
 
+/// `"random": {"psd": [[f, S], …] | "csv": path, "duration": T, "seed": n}` (SPEC §1.5).
+void writeRandomExcitation(ObjectWriter& parent, const RandomExcitation& r) {
+    parent.key("random");
+    ObjectWriter w(parent.out());
+    if (!r.csvFile.empty()) {
+        w.string("csv", r.csvFile);
+    } else {
+        w.key("psd");
+        QByteArray& out = w.out();
+        out += '[';
+        for (std::size_t i = 0; i < r.psd.size(); ++i) {
+            out += i ? ", [" : "[";
+            appendNumber(out, r.psd[i][0]);
+            out += ", ";
+            appendNumber(out, r.psd[i][1]);
+            out += ']';
+        }
+        out += ']';
+    }
+    w.number("duration", r.duration);
+    w.number("seed", double(r.seed));
+    for (const auto& [k, v] : r.extra)
+        w.raw(k, v);
+    w.close();
+}
+
 void writeElementList(QByteArray& out, const std::vector<ElementData>& list) {
     if (list.empty()) {
         out += "[]";
@@ -451,7 +477,9 @@ private:
     std::vector<ElementData> elementList(const QJsonValue& v, const QString& path);
     std::vector<std::array<double, 2>> points(const QJsonValue& v, const QString& path,
                                               std::string* file);
-    std::vector<std::array<double, 2>> csv(const QString& name, const QString& path);
+    std::vector<std::array<double, 2>> csv(const QString& name, const QString& path,
+                                           const QString& columns = "q, F");
+    RandomExcitation randomExcitation(const QJsonValue& v, const QString& path);
 
     QString m_source;
     QString m_baseDir;
@@ -584,7 +612,8 @@ std::vector<std::array<double, 2>> Reader::points(const QJsonValue& v, const QSt
     return pts;
 }
 
-std::vector<std::array<double, 2>> Reader::csv(const QString& name, const QString& path) {
+std::vector<std::array<double, 2>> Reader::csv(const QString& name, const QString& path,
+                                               const QString& columns) {
     const QString full = QFileInfo(name).isAbsolute() || m_baseDir.isEmpty()
                              ? name
                              : QDir(m_baseDir).filePath(name);
@@ -616,15 +645,63 @@ std::vector<std::array<double, 2>> Reader::csv(const QString& name, const QStrin
         if (!ok1 || !ok2 || !std::isfinite(x) || !std::isfinite(y)) {
             if (!seenData)
                 continue; // a header line
-            fail(path, QStringLiteral("\"%1\" line %2: expected two numbers q, F, got \"%3\"")
+            fail(path, QStringLiteral("\"%1\" line %2: expected two numbers %3, got \"%4\"")
                            .arg(name)
                            .arg(lineNo)
+                           .arg(columns)
                            .arg(line.left(40)));
         }
         seenData = true;
         pts.push_back({x, y});
     }
     return pts;
+}
+
+/// `excitation.random` (SPEC §1.5): PSD points or a CSV file, duration, seed.
+RandomExcitation Reader::randomExcitation(const QJsonValue& v, const QString& path) {
+    const QJsonObject o = object(v, path);
+    RandomExcitation r;
+    const bool hasPsd = o.contains("psd"), hasCsv = o.contains("csv");
+    if (hasPsd && hasCsv)
+        fail(path, "give either \"psd\" points or a \"csv\" file, not both");
+    if (!hasPsd && !hasCsv)
+        fail(join(path, "psd"), "missing: the base-acceleration spectrum [[f_hz, S], ...] "
+                                "(or \"csv\": a file of f_hz, S lines)");
+    if (hasPsd) {
+        const QJsonArray a = array(o.value("psd"), join(path, "psd"));
+        for (qsizetype i = 0; i < a.size(); ++i) {
+            const QString ipath = QStringLiteral("%1.psd[%2]").arg(path).arg(i);
+            const QJsonArray pair = array(a[i], ipath);
+            if (pair.size() != 2)
+                fail(ipath, QStringLiteral("expected a pair [f_hz, S], got %1 values").arg(pair.size()));
+            r.psd.push_back({number(pair[0], ipath + "[0]"), number(pair[1], ipath + "[1]")});
+        }
+    } else {
+        const QString name = string(o.value("csv"), join(path, "csv"));
+        r.csvFile = s(name);
+        r.psd = csv(name, join(path, "csv"), "f_hz, S");
+    }
+    if (o.contains("duration"))
+        r.duration = number(o.value("duration"), join(path, "duration"));
+    if (o.contains("seed")) {
+        const double seed = number(o.value("seed"), join(path, "seed"));
+        if (seed < 0 || seed != std::floor(seed) || seed > 9007199254740992.0)
+            fail(join(path, "seed"), "expected a whole number from 0 to 2^53, got " +
+                                         describe(o.value("seed")));
+        r.seed = static_cast<std::uint64_t>(seed);
+    }
+    for (auto it = o.begin(); it != o.end(); ++it) {
+        if (QStringList{"psd", "csv", "duration", "seed"}.contains(it.key()))
+            continue;
+        r.extra[s(it.key())] = rawText(it.value());
+        unknown(join(path, it.key()));
+    }
+    try {
+        validateRandomExcitation(r, s(path));
+    } catch (const DesignError& e) {
+        fail(q(e.path()), q(e.message()));
+    }
+    return r;
 }
 
 void Reader::read(QJsonObject root) {
@@ -725,7 +802,9 @@ void Reader::read(QJsonObject root) {
             d.excitation.fMax = number(x.value("f_max"), "excitation.f_max");
         if (x.contains("points"))
             d.excitation.points = integer(x.value("points"), "excitation.points");
-        keepUnknown(x, "excitation", {"amplitude", "f_min", "f_max", "points"});
+        if (x.contains("random"))
+            d.excitation.random = randomExcitation(x.value("random"), "excitation.random");
+        keepUnknown(x, "excitation", {"amplitude", "f_min", "f_max", "points", "random"});
     }
 
     if (root.contains("view"))
@@ -845,7 +924,9 @@ QByteArray toJson(const ProjectDocument& doc) {
     out += "\"isolab\"";
     next();
     member("version");
-    appendNumber(out, Migrations::kCurrentVersion);
+    // Version 2 only when a version-2 key is present: a version-1 design saves byte-identically
+    // and stays readable by older programs (SPEC §2).
+    appendNumber(out, d.excitation.random ? 2 : 1);
     next();
     member("title");
     appendString(out, d.title);
@@ -911,6 +992,8 @@ QByteArray toJson(const ProjectDocument& doc) {
         w.number("f_min", d.excitation.fMin);
         w.number("f_max", d.excitation.fMax);
         w.number("points", d.excitation.points);
+        if (d.excitation.random)
+            writeRandomExcitation(w, *d.excitation.random);
         writeSectionExtras(w, d, "excitation");
         w.close();
     }

@@ -25,6 +25,9 @@ const QList<Command>& commands() {
         {"load-sensitivity", "FILE --from M1 --to M2 --steps N [--json | --csv OUT]",
          "fn against payload mass, for each re-centring mode", runLoadSensitivity},
         {"report", "FILE -o REPORT.pdf", "vector PDF design report", runReportCommand},
+        {"comfort", "FILE [--weighting wk|wd] [--no-time] [--json | --csv OUT]",
+         "ride comfort (ISO 2631-1 a_w, SEAT, VDV) and VC criteria under random excitation",
+         runComfort},
         {"validate", "FILE", "check a project file; prints ok or every problem", runValidate},
         {"examples", "", "list the bundled examples", runExamples},
     };

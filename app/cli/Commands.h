@@ -13,5 +13,6 @@ int runSolve(const QStringList& args, Io& io);
 int runLoadSensitivity(const QStringList& args, Io& io);
 int runValidate(const QStringList& args, Io& io);
 int runExamples(const QStringList& args, Io& io);
+int runComfort(const QStringList& args, Io& io);
 
 } // namespace isolab::cli

@@ -1,5 +1,7 @@
 #include "report/ReportData.h"
 
+#include "report/ReportComfort.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -131,6 +133,11 @@ ReportData computeReportData(const Design& design, const ReportOptions& options,
         r.notes << QStringLiteral("The original system alone has no stable operating point: %1")
                        .arg(QString::fromStdString(
                            r.original.cheap.statics.operatingPointReason));
+    if (!progress.cancelled()) {
+        Progress onlyCancel; // the time-domain comfort run is short beside the sweeps
+        onlyCancel.cancel = progress.cancel;
+        r.comfort = report::computeComfortSection(r.combined, options.timeDomain, onlyCancel);
+    }
     r.cancelled = progress.cancelled();
     progress(1.0);
     return r;

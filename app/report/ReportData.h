@@ -3,6 +3,7 @@
 // stepped-sine transmissibility and the free response, of the combined design and of its
 // original system alone. Pure computation (no widgets): may run on a worker thread.
 #include "AnalysisRunner.h"
+#include "analysis/Comfort.hpp"
 #include "analysis/Dynamics.hpp"
 #include "numerics/Progress.hpp"
 
@@ -46,6 +47,7 @@ struct ReportData {
     bool hasAdded = false;
     SystemResults combined;
     SystemResults original;   ///< the original system alone ("balance" re-solved)
+    std::optional<ComfortResult> comfort; ///< with a random excitation (report/ReportComfort)
     QStringList notes;        ///< analyses that could not be completed, and why
     bool cancelled = false;
 };

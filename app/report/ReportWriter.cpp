@@ -1,5 +1,6 @@
 #include "report/ReportWriter.h"
 
+#include "report/ReportComfort.h"
 #include "report/ReportFigures.h"
 #include "report/ReportTables.h"
 
@@ -215,10 +216,13 @@ bool ReportWriter::write(const QString& pdfPath, QString* error) {
         flow.addTable(report::equilibriaTable(m_data), mm(3));
     if (const QString n = report::notes(m_data); !n.isEmpty())
         flow.addHtml(n, mm(3));
+    if (m_data.comfort)
+        flow.addTable(report::comfortTable(m_data, section++), mm(6));
 
     const int figW = qRound(content.width());
     const int figH = qRound(mm(96));
     std::vector<report::Figure> figures = report::buildFigures(m_data, figW, figH);
+    report::appendComfortFigures(figures, m_data, figW, figH);
     if (!figures.empty()) {
         flow.newPage();
         flow.addHtml(QStringLiteral("<h2>%1&nbsp;&nbsp;Figures</h2>").arg(section), 0);

@@ -224,6 +224,7 @@ private slots:
         spec.description = now.design.description;
         spec.original[0].name = now.design.original[0].name;
         spec.added[0].name = now.design.added[0].name;
+        spec.excitation.random.reset(); // the example's version-2 floor spectrum
         QVERIFY(spec == now.design);
     }
 

@@ -1,0 +1,136 @@
+// isolab comfort FILE [--weighting wk|wd] [--no-time] [--json | --csv OUT]: ride comfort
+// (ISO 2631-1 weighted acceleration, SEAT, VDV) and vibration criteria under a random base
+// excitation.
+#include "cli/CliSupport.h"
+#include "cli/Commands.h"
+
+#include "analysis/Comfort.hpp"
+#include "model/Model.hpp"
+
+#include <cmath>
+
+namespace isolab::cli {
+namespace {
+
+QString q(const std::string& s) { return QString::fromStdString(s); }
+
+QJsonValue className(const std::optional<int>& c) {
+    return c ? QJsonValue(q(vcClassNames()[std::size_t(*c)])) : QJsonValue(QJsonValue::Null);
+}
+
+QJsonObject timeJson(const ComfortTime& t) {
+    QJsonObject o{{"status", q(t.status)},
+                  {"payload_weighted_rms", num(t.escaped ? NAN : t.payloadWeightedRms)},
+                  {"base_weighted_rms", num(t.escaped ? NAN : t.baseWeightedRms)},
+                  {"seat_percent", num(t.escaped ? NAN : t.seatPercent)},
+                  {"vdv", num(t.escaped ? NAN : t.vdv)},
+                  {"crest_factor", num(t.escaped ? NAN : t.crestFactor)},
+                  {"stroke_max", num(t.strokeMax)},
+                  {"escaped", t.escaped},
+                  {"duration", num(t.duration)},
+                  {"sample_rate_hz", num(t.sampleRate)}};
+    if (!t.reason.empty())
+        o.insert("reason", q(t.reason));
+    return o;
+}
+
+} // namespace
+
+int runComfort(const QStringList& args, Io& io) {
+    const Options opt(
+        "comfort", args,
+        {{"--weighting", "wk|wd",
+          "ISO 2631-1 frequency weighting (default: wk for a vertical payload, wd for a "
+          "horizontal one)"},
+         {"--no-time", "", "skip the time-domain run (VDV, crest factor, largest stroke)"},
+         {"--json", "", "print every figure, the time-domain run and the VC bands as JSON"},
+         {"--csv", "OUT",
+          "write the spectra (base, payload, weighted, stroke PSDs against frequency) to OUT "
+          "(- for standard output)"}});
+    opt.exclusive({"--json", "--csv"});
+    const ProjectDocument doc = loadProject(opt.file(), io);
+    Weighting weighting = defaultWeighting(doc.design);
+    if (opt.has("--weighting")) {
+        const QString w = opt.value("--weighting");
+        if (w != "wk" && w != "wd")
+            throw usageError("--weighting: expected wk or wd, got \"" + w + "\"");
+        weighting = w == "wk" ? Weighting::Wk : Weighting::Wd;
+    }
+    const Model model = Model::build(doc.design);
+    const StaticResult st = analyzeStatics(model);
+    const ComfortResult r = computeComfort(model, st, weighting, !opt.has("--no-time"));
+    if (r.status != "ok") {
+        if (opt.has("--json"))
+            io.out << jsonText({{"status", q(r.status)}, {"reason", q(r.reason)}});
+        throw analysisError(opt.file() + ": " + q(r.reason));
+    }
+
+    if (opt.has("--json")) {
+        QJsonObject vc{{"bands_hz", numArray(r.vc.bandsHz)},
+                       {"payload_velocity_rms", numArray(r.vc.payloadVelocityRms)},
+                       {"base_velocity_rms", numArray(r.vc.baseVelocityRms)},
+                       {"class", className(r.vc.payloadClass)},
+                       {"base_class", className(r.vc.baseClass)}};
+        QJsonObject o{{"status", r.time && r.time->status != "ok" ? q(r.time->status) : "ok"},
+                      {"weighting", toString(r.weighting)},
+                      {"fn_hz", num(st.operatingPoint->fnHz)},
+                      {"base_rms", num(r.baseRms)},
+                      {"payload_rms", num(r.payloadRms)},
+                      {"base_weighted_rms", num(r.baseWeightedRms)},
+                      {"payload_weighted_rms", num(r.payloadWeightedRms)},
+                      {"seat_percent", num(r.seatPercent)},
+                      {"stroke_rms", num(r.strokeRms)},
+                      {"time", r.time ? QJsonValue(timeJson(*r.time)) : QJsonValue()},
+                      {"vc", vc}};
+        if (r.time && !r.time->reason.empty())
+            o.insert("reason", q(r.time->reason));
+        io.out << jsonText(o);
+    } else if (opt.has("--csv")) {
+        const ComfortSpectra& s = r.spectra;
+        std::vector<std::vector<std::optional<double>>> rows;
+        for (std::size_t i = 0; i < s.frequencyHz.size(); ++i)
+            rows.push_back({s.frequencyHz[i], s.base[i], s.payload[i], s.baseWeighted[i],
+                            s.payloadWeighted[i], s.stroke[i]});
+        writeCsv(opt.value("--csv"),
+                 {"frequency_hz", "base_psd", "payload_psd", "base_weighted_psd",
+                  "payload_weighted_psd", "stroke_psd"},
+                 rows, io);
+    } else {
+        const QString w = r.weighting == Weighting::Wk ? "Wk" : "Wd";
+        io.out << "natural frequency: " << cell(st.operatingPoint->fnHz, 4) << " Hz\n"
+               << "weighting: " << w << " (ISO 2631-1)\n\n";
+        Table t({"", "base", "payload"});
+        t.add({"rms acceleration (m/s²)", cell(r.baseRms, 4), cell(r.payloadRms, 4)});
+        t.add({"weighted rms a_w (m/s²)", cell(r.baseWeightedRms, 4),
+               cell(r.payloadWeightedRms, 4)});
+        if (r.time && !r.time->escaped)
+            t.add({"a_w, time domain (m/s²)", cell(r.time->baseWeightedRms, 4),
+                   cell(r.time->payloadWeightedRms, 4)});
+        io.out << t.text() << "\n"
+               << "SEAT: " << cell(r.seatPercent, 4) << " %";
+        if (r.time && !r.time->escaped)
+            io.out << " (time domain " << cell(r.time->seatPercent, 4) << " %)";
+        io.out << "\nstroke rms: " << cell(r.strokeRms, 4) << " m\n";
+        if (r.time) {
+            const ComfortTime& tt = *r.time;
+            if (!tt.escaped)
+                io.out << "VDV: " << cell(tt.vdv, 4) << " m/s^1.75 over " << cell(tt.duration, 4)
+                       << " s, crest factor " << cell(tt.crestFactor, 3) << "\n";
+            io.out << "largest stroke: " << cell(tt.strokeMax, 4) << " m"
+                   << (tt.escaped ? " (escaped: " + q(tt.reason) + ")" : QString()) << "\n";
+        }
+        const auto cls = [](const std::optional<int>& c) {
+            return c ? q(vcClassNames()[std::size_t(*c)]) : QStringLiteral("none (worse than VC-A)");
+        };
+        io.out << "vibration criterion met: payload " << cls(r.vc.payloadClass) << ", floor "
+               << cls(r.vc.baseClass) << "\n";
+    }
+    if (r.time && r.time->status != "ok") {
+        io.err << "isolab comfort: " << opt.file() << ": time domain " << q(r.time->status)
+               << (r.time->reason.empty() ? QString() : ": " + q(r.time->reason)) << "\n";
+        return AnalysisFailed;
+    }
+    return Ok;
+}
+
+} // namespace isolab::cli
