@@ -133,7 +133,7 @@ private slots:
 
     void driverSeat() {
         const ProjectDocument doc = ProjectFile::read("example:driver-seat");
-        check(doc.design, doc.sourceName, "driver-seat.pdf", 4);
+        check(doc.design, doc.sourceName, "driver-seat.pdf", 6); // + comfort section, 2 figures
     }
 
     void carrellaQzsExample() {
