@@ -47,21 +47,26 @@ void v0to1(QJsonObject& root) {
     }
 }
 
+/// Version 1 → 2 only adds keys (SPEC §2: excitation.random, …): nothing to change.
+void v1to2(QJsonObject&) {}
+
 using Step = void (*)(QJsonObject&);
-/// steps[v] migrates version v to v + 1; nullptr: the step only adds keys, a file of version v
-/// reads as it is (1 → 2 added `excitation.kind` and `excitation.force`).
-constexpr std::array<Step, kCurrentVersion - kOldestVersion> steps = {&v0to1, nullptr};
+/// steps[v] migrates version v to v + 1.
+constexpr std::array<Step, kCurrentVersion - kOldestVersion> steps = {&v0to1, &v1to2};
 
 } // namespace
 
 void migrate(QJsonObject& root, int fromVersion, QStringList& notes) {
     for (int v = fromVersion; v < kCurrentVersion; ++v) {
+        const QJsonObject before = root;
+        steps[static_cast<std::size_t>(v - kOldestVersion)](root);
+        const bool changed = root != before;
         root.insert("version", v + 1);
-        const Step step = steps[static_cast<std::size_t>(v - kOldestVersion)];
-        if (!step)
-            continue;
-        step(root);
-        notes << QStringLiteral("migrated from format version %1 to %2").arg(v).arg(v + 1);
+        if (changed) // a step that only adds keys (1 → 2) is no news to the user
+            notes << QStringLiteral("migrated from format version %1 to %2 (saving writes the "
+                                    "new format)")
+                         .arg(v)
+                         .arg(v + 1);
     }
 }
 

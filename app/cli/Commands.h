@@ -14,5 +14,6 @@ int runLoadSensitivity(const QStringList& args, Io& io);
 int runValidate(const QStringList& args, Io& io);
 int runExamples(const QStringList& args, Io& io);
 int runElements(const QStringList& args, Io& io);
+int runComfort(const QStringList& args, Io& io);
 
 } // namespace isolab::cli

@@ -1,5 +1,6 @@
 #include "report/ReportWriter.h"
 
+#include "report/ReportComfort.h"
 #include "report/ReportFigures.h"
 #include "report/ReportTables.h"
 
@@ -220,10 +221,13 @@ bool ReportWriter::write(const QString& pdfPath, QString* error) {
         flow.addTable(report::equilibriaTable(m_data), mm(3));
     if (const QString n = report::notes(m_data); !n.isEmpty())
         flow.addHtml(n, mm(3));
+    if (m_data.comfort)
+        flow.addTable(report::comfortTable(m_data, section++), mm(6));
 
     const int figW = qRound(content.width());
     const int figH = qRound(mm(96));
     std::vector<report::Figure> figures = report::buildFigures(m_data, figW, figH);
+    report::appendComfortFigures(figures, m_data, figW, figH);
     if (!figures.empty()) {
         // The figures follow the tables on the same page when there is room (a page break here
         // left a page holding a short table alone); the heading stays with the first figure.
