@@ -23,7 +23,7 @@ QString ParameterInfo::title() const {
     return unit.symbol.isEmpty() ? name : QStringLiteral("%1 (%2)").arg(name, unit.symbol);
 }
 
-ParameterInfo describeParameter(const Design& d, const std::string& pathStd) {
+ParameterInfo parameterInfo(const Design& d, const std::string& pathStd) {
     const QString path = QString::fromStdString(pathStd);
     const Coordinate c = d.payload.coordinate;
     const units::DisplayUnit q = units::forCoordinate(c);

@@ -20,6 +20,6 @@ struct ParameterInfo {
 
 /// Name and display unit of the numeric parameter at `path` (see ParamPath.hpp). A path the
 /// catalogue does not know is named by itself, in SI.
-ParameterInfo describeParameter(const Design& design, const std::string& path);
+ParameterInfo parameterInfo(const Design& design, const std::string& path);
 
 } // namespace isolab

@@ -198,7 +198,7 @@ void SweepView::setDesign(const Design& d) {
     QStringList paths, titles;
     for (const std::string& p : parameterPaths(d)) {
         paths << QString::fromStdString(p);
-        titles << describeParameter(d, p).title();
+        titles << parameterInfo(d, p).title();
     }
     QStringList old, oldTitles;
     for (int i = 0; i < m_param->count(); ++i) {
@@ -250,7 +250,7 @@ void SweepView::onParameterPicked() {
 }
 
 ParameterInfo SweepView::info(const QString& path) const {
-    return describeParameter(m_design, path.toStdString());
+    return parameterInfo(m_design, path.toStdString());
 }
 
 void SweepView::showUnits() {
