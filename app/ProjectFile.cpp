@@ -479,8 +479,6 @@ private:
 
     ElementData element(const QJsonValue& v, const QString& path);
     std::vector<ElementData> elementList(const QJsonValue& v, const QString& path);
-    std::vector<std::array<double, 2>> points(const QJsonValue& v, const QString& path,
-                                              std::string* file);
     std::vector<std::array<double, 2>> csv(const QString& name, const QString& path,
                                            const QString& columns = "q, F");
     RandomExcitation randomExcitation(const QJsonValue& v, const QString& path);
