@@ -88,7 +88,9 @@ FreeResponse freeResponse(const Model& model, const StaticResult& statics, doubl
                 (initial * initial);
         duration = K > 0 ? 10 * 2 * std::numbers::pi * std::sqrt(op.inertia / K) : 10.0;
     }
-    const double scale = std::max(std::abs(initial), 1e-12 * (bounds.hi - bounds.lo));
+    // An amplitude far below the force's round-off (a typed 1e-303) would drive the step size to
+    // nothing: the tolerance never scales below a millionth of the range.
+    const double scale = std::max(std::abs(initial), 1e-6 * (bounds.hi - bounds.lo));
     const Free sys{&model, &bounds, model.design().viscousDamping,
                    1e-6 * std::max(std::abs(q0), bounds.hi - bounds.lo)};
     auto stepper =

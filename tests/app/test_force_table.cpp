@@ -113,7 +113,9 @@ private slots:
         QVERIFY(dlg);
         const auto before = points(w);
         const int steps = w.project()->undoStack()->count();
-        editCell(dlg->table(), 1, 0, "-60"); // q no longer increasing
+        // q no longer increasing: row 1 below row 0 (new elements' defaults follow the range)
+        editCell(dlg->table(), 1, 0,
+                 QString::number(dlg->table()->item(0, 0)->text().toDouble() - 10));
         clickButton(dlg, QDialogButtonBox::Ok);
         QVERIFY(dlg->isVisible());
         QVERIFY2(dlg->errorText().contains("increase"), qPrintable(dlg->errorText()));
@@ -136,7 +138,7 @@ private slots:
         const QString file = dir.filePath("measured.csv");
         QFile f(file);
         QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write("q_m,F_N\n-0.04,-48\n-0.01,-10.5\n0.0,0\n0.02,21\n0.04,47.5\n");
+        f.write("q_m,F_N\n-0.08,-96\n-0.01,-10.5\n0.0,0\n0.02,21\n0.08,95\n");
         f.close();
         const int steps = w.project()->undoStack()->count();
         QVERIFY(dlg->importCsv(file));
@@ -145,7 +147,7 @@ private slots:
         clickButton(dlg, QDialogButtonBox::Ok);
         QCOMPARE(w.project()->undoStack()->count(), steps + 1);
         const std::vector<std::array<double, 2>> expected{
-            {-0.04, -48}, {-0.01, -10.5}, {0.0, 0}, {0.02, 21}, {0.04, 47.5}};
+            {-0.08, -96}, {-0.01, -10.5}, {0.0, 0}, {0.02, 21}, {0.08, 95}};
         QCOMPARE(points(w).size(), expected.size());
         for (std::size_t i = 0; i < expected.size(); ++i) {
             QVERIFY(std::abs(points(w)[i][0] - expected[i][0]) < 1e-15);

@@ -170,7 +170,7 @@ private slots:
 
     void driverSeat() {
         const ProjectDocument doc = ProjectFile::read("example:driver-seat");
-        check(doc.design, doc.sourceName, "driver-seat.pdf", 6); // + comfort section, 2 figures
+        check(doc.design, doc.sourceName, "driver-seat.pdf", 5); // + comfort section, 2 figures (figures follow tables)
     }
 
     void carrellaQzsExample() {

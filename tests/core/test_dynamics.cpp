@@ -310,6 +310,33 @@ private slots:
             QVERIFY(std::abs(*fr.periodS / Td - 1) < 1e-4);
         }
     }
+
+    /// The GUI monkey (seed 13, its CTest run) found a free response with a typed initial
+    /// displacement of 1e-303 stepping at 1e-9 s for minutes in the GUI thread (the design it had
+    /// edited into is not rebuilt here; the monkey run is the regression). Here: such a request
+    /// comes back sampled and at rest at the operating point.
+    void subRoundOffInitialDisplacementReturns() {
+        // driver-seat: a balanced preload against oblique springs, so F carries round-off.
+        Design d;
+        d.payload.mass = 80;
+        d.viscousDamping = 60;
+        d.range = {-0.06, 0.06};
+        ElementData spring{.type = "linear_spring"};
+        spring.numbers = {{"stiffness", 9128}};
+        spring.balance = {"preload"};
+        ElementData oblique{.type = "oblique_springs"};
+        oblique.numbers = {{"count", 2}, {"stiffness", 2000}, {"free_length", 0.15}, {"span", 0.0602}};
+        d.original = {spring};
+        d.added = {oblique};
+        const Model m = Model::build(d);
+        const StaticResult st = analyzeStatics(m);
+        QVERIFY(st.operatingPoint);
+        const FreeResponse fr = freeResponse(m, st, 1e-303);
+        QCOMPARE(QString::fromStdString(fr.status), QString("ok"));
+        QCOMPARE(fr.q.size(), std::size_t(2000));
+        for (double q : fr.q)
+            QVERIFY(std::abs(q - st.operatingPoint->q) < 1e-12);
+    }
 };
 
 QTEST_APPLESS_MAIN(TestDynamics)
