@@ -31,7 +31,7 @@ QString statusOf(const StaticResult& s) {
 
 int runAnalyze(const QStringList& args, Io& io) {
     const Options opt("analyze", args,
-                      {{"--json", "", "print the results as JSON (the keys of SPEC §1.2)"},
+                      {{"--json", "", "print the results as JSON (keys explained in the manual)"},
                        {"--curves", "", "include U, F, K of original/added/total on the range"},
                        {"--amplitudes", "A1,A2,...",
                         "amplitudes (q units) for fn vs amplitude; default: a grid up to the "
