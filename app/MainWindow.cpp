@@ -121,6 +121,8 @@ void MainWindow::buildDocks() {
     // Comfort & criteria: one more tab beside them.
     auto* comfort = new ComfortDock(this, m_project, m_runner);
     tabifyDockWidget(m_analysis->docks().last(), comfort->dock());
+    // The transmissibility is what a new window shows first, not the last tab added.
+    m_analysis->docks().first()->raise();
     PlotExport::installContextMenu(m_editor->plot(), QStringLiteral("potentials"));
     PlotExport::installContextMenu(m_forceView->plot(), QStringLiteral("force-stiffness"));
     PlotExport::installContextMenu(m_fnView->plot(), QStringLiteral("fn-vs-amplitude"));

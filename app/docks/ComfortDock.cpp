@@ -54,7 +54,7 @@ std::vector<std::array<double, 2>> readSpectrumCsv(const QString& path) {
 
 ComfortDock::ComfortDock(QMainWindow* window, Project* project, AnalysisRunner* cheap)
     : QObject(window), m_window(window), m_project(project) {
-    m_dock = new QDockWidget(tr("Comfort & criteria"), window);
+    m_dock = new QDockWidget(tr("Comfort and criteria"), window);
     m_dock->setObjectName(QStringLiteral("ComfortDock"));
     m_view = new ComfortView(m_dock);
     m_dock->setWidget(m_view);

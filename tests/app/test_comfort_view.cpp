@@ -14,6 +14,7 @@
 #include <QLabel>
 #include <QProcess>
 #include <QPushButton>
+#include <QTabBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QUndoStack>
@@ -53,6 +54,24 @@ private slots:
         QCoreApplication::setOrganizationName("IsolabTest");
         QCoreApplication::setApplicationName("test_comfort_view");
         QStandardPaths::setTestModeEnabled(true);
+    }
+
+    /// A new window shows the transmissibility tab first, and the comfort tab's title has no
+    /// '&' that a tab bar would turn into a mnemonic ("Comfort _criteria").
+    void newWindowShowsTransmissibilityFirst() {
+        MainWindow w;
+        w.resize(1400, 900);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QTabBar* bottom = nullptr;
+        for (auto* bar : w.findChildren<QTabBar*>())
+            for (int i = 0; i < bar->count(); ++i)
+                if (bar->tabText(i) == "Transmissibility")
+                    bottom = bar;
+        QVERIFY(bottom);
+        QCOMPARE(bottom->tabText(bottom->currentIndex()), QString("Transmissibility"));
+        for (int i = 0; i < bottom->count(); ++i)
+            QVERIFY2(!bottom->tabText(i).contains('&'), qPrintable(bottom->tabText(i)));
     }
 
     void figuresFollowTheDesignAndEdits() {
