@@ -321,10 +321,12 @@ private slots:
         d.payload.mass = 80;
         d.viscousDamping = 60;
         d.range = {-0.06, 0.06};
-        ElementData spring{.type = "linear_spring"};
+        ElementData spring;
+        spring.type = "linear_spring";
         spring.numbers = {{"stiffness", 9128}};
         spring.balance = {"preload"};
-        ElementData oblique{.type = "oblique_springs"};
+        ElementData oblique;
+        oblique.type = "oblique_springs";
         oblique.numbers = {{"count", 2}, {"stiffness", 2000}, {"free_length", 0.15}, {"span", 0.0602}};
         d.original = {spring};
         d.added = {oblique};
