@@ -18,7 +18,7 @@ PACKAGES=(
   # looking at the GUI and the report as a user would, and report tests
   xvfb xauth imagemagick poppler-utils fonts-dejavu-core
   # real X events in the GUI tests (tests/gui-x11): a window manager and a synthetic mouse
-  xdotool openbox
+  xdotool openbox x11-utils
   # packaging (cpack DEB: dpkg-shlibdeps) and checking the desktop files; rendering the icon PNGs
   dpkg-dev desktop-file-utils appstream shared-mime-info librsvg2-bin
   # checking the package as Debian would (lintian) and its man page (man-db)

@@ -41,7 +41,7 @@ target_include_directories(gui-x11_x11_events PRIVATE ${CMAKE_CURRENT_SOURCE_DIR
 add_test(NAME gui-x11_x11_events
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gui-x11/run_x11.sh
                  $<TARGET_FILE:gui-x11_x11_events>)
-set_tests_properties(gui-x11_x11_events PROPERTIES TIMEOUT 120)
+set_tests_properties(gui-x11_x11_events PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 
 # The manual's element pages committed in resources/manual/elements/ are what the catalogue
 # generates (regenerate with: cmake --build build --target manual_pages).

@@ -38,7 +38,9 @@ class TestX11Events : public QObject {
         QVERIFY(w.openFile("example:driver-seat", true));
         w.resize(1400, 900);
         w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        // The first window of a fresh openbox can take seconds to be mapped on a loaded machine
+        // (the package test runs beside this one): wait up to 30 s, not QTest's default 5 s.
+        QVERIFY(QTest::qWaitForWindowExposed(&w, 30000));
         QTest::qWait(500); // mapped and placed by the window manager
     }
 
