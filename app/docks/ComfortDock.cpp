@@ -255,7 +255,9 @@ void ComfortDock::start() {
         if (t.status == "cancelled")
             m_stale = true;
     });
-    watcher->setFuture(QtConcurrent::run([design, w, progress] {
+    // `flag` rides along: progress.cancel points into it, and m_cancel is replaced (and the old
+    // flag freed) by the next start() while this job may still be running (ASan found it).
+    watcher->setFuture(QtConcurrent::run([design, w, progress, flag] {
         QElapsedTimer clock;
         clock.start();
         ComfortTime t;
