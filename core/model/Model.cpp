@@ -16,11 +16,6 @@ std::string fmt(double v) {
     return s.str();
 }
 
-void requireFinite(double v, const std::string& path) {
-    if (!std::isfinite(v))
-        throw DesignError(path, "must be a finite number");
-}
-
 struct BalanceRef {
     std::vector<ElementData>* list;
     std::size_t index;
@@ -29,54 +24,6 @@ struct BalanceRef {
 };
 
 } // namespace
-
-void validateDesignValues(const Design& d) {
-    requireFinite(d.payload.mass, "payload.mass");
-    if (!(d.payload.mass > 0))
-        throw DesignError("payload.mass", "must be positive, got " + fmt(d.payload.mass));
-    if (d.payload.coordinate == Coordinate::Rotation) {
-        requireFinite(d.payload.arm, "payload.arm");
-        if (!(d.payload.arm > 0))
-            throw DesignError("payload.arm", "must be positive for a rotation coordinate, got " +
-                                                 fmt(d.payload.arm));
-    }
-    requireFinite(d.gravity, "gravity");
-    if (d.gravity < 0)
-        throw DesignError("gravity", "must not be negative, got " + fmt(d.gravity));
-    requireFinite(d.viscousDamping, "damping.viscous");
-    if (d.viscousDamping < 0)
-        throw DesignError("damping.viscous", "must not be negative, got " + fmt(d.viscousDamping));
-    requireFinite(d.range[0], "range[0]");
-    requireFinite(d.range[1], "range[1]");
-    if (!(d.range[0] < d.range[1]))
-        throw DesignError("range", "must be [min, max] with min < max, got [" + fmt(d.range[0]) +
-                                       ", " + fmt(d.range[1]) + "]");
-    requireFinite(d.operatingPoint, "operating_point");
-    if (d.operatingPoint < d.range[0] || d.operatingPoint > d.range[1])
-        throw DesignError("operating_point", "must lie inside range [" + fmt(d.range[0]) + ", " +
-                                                 fmt(d.range[1]) + "], got " +
-                                                 fmt(d.operatingPoint));
-    const auto& x = d.excitation;
-    requireFinite(x.amplitude, "excitation.amplitude");
-    if (x.kind == ExcitationKind::Base && !(x.amplitude > 0))
-        throw DesignError("excitation.amplitude", "must be positive, got " + fmt(x.amplitude));
-    requireFinite(x.force, "excitation.force");
-    if (x.kind == ExcitationKind::Force && !(x.force > 0))
-        throw DesignError("excitation.force",
-                          "must be positive for a force excitation, got " + fmt(x.force));
-    requireFinite(x.fMin, "excitation.f_min");
-    requireFinite(x.fMax, "excitation.f_max");
-    if (!(x.fMin > 0))
-        throw DesignError("excitation.f_min", "must be positive, got " + fmt(x.fMin));
-    if (!(x.fMax > x.fMin))
-        throw DesignError("excitation.f_max", "must be above f_min (" + fmt(x.fMin) + "), got " +
-                                                  fmt(x.fMax));
-    if (x.points < 2 || x.points > 100000)
-        throw DesignError("excitation.points",
-                          "must be between 2 and 100000, got " + std::to_string(x.points));
-    if (d.recenter.mode == RecenterMode::Ratchet && !(d.recenter.step > 0))
-        throw DesignError("added_recenter.step", "must be positive, got " + fmt(d.recenter.step));
-}
 
 template <class S> S Model::sum(Group g, const S& q) const {
     S u(0.0);

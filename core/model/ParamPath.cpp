@@ -1,6 +1,7 @@
 #include "model/ParamPath.hpp"
 
 #include "model/Catalogue.hpp"
+#include "model/DesignFields.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -99,39 +100,24 @@ double* locate(Design& d, const std::string& path, ElementData** owner, std::str
         }
         throw DesignError(path, "not a numeric parameter");
     }
-    const std::string& a = segs[0].name;
-    const std::string b = segs.size() > 1 ? segs[1].name : "";
-    if (segs.size() == 1) {
-        if (a == "gravity")
-            return &d.gravity;
-        if (a == "operating_point")
-            return &d.operatingPoint;
-        if (a == "range" && segs[0].index >= 0 && segs[0].index < 2)
-            return &d.range[static_cast<std::size_t>(segs[0].index)];
-    } else if (segs.size() == 2) {
-        if (a == "payload" && b == "mass")
-            return &d.payload.mass;
-        if (a == "payload" && b == "arm")
-            return &d.payload.arm;
-        if (a == "damping" && b == "viscous")
-            return &d.viscousDamping;
-        if (a == "excitation" && b == "amplitude")
-            return &d.excitation.amplitude;
-        if (a == "excitation" && b == "force")
-            return &d.excitation.force;
-        if (a == "excitation" && b == "f_min")
-            return &d.excitation.fMin;
-        if (a == "excitation" && b == "f_max")
-            return &d.excitation.fMax;
-        if (a == "added_recenter" && b == "step")
-            return &d.recenter.step;
-    }
     throw DesignError(path, "not a numeric parameter of the design");
+}
+
+// A numeric design-level field ("payload.mass"), or nullptr (an element path, or nothing).
+const DesignField* designNumber(const Design& d, const std::string& path) {
+    const DesignField* f = findDesignField(path);
+    if (!f || f->kind != FieldKind::Number)
+        return nullptr;
+    if (!f->existsIn(d))
+        throw DesignError(path, "is not part of this design");
+    return f;
 }
 
 } // namespace
 
 double getParameter(const Design& d, const std::string& path) {
+    if (const DesignField* f = designNumber(d, path))
+        return f->get(d);
     Design copy = d; // locate() creates the slot of an optional parameter that is not written
     ElementData* owner = nullptr;
     std::string key;
@@ -151,6 +137,10 @@ double getParameter(const Design& d, const std::string& path) {
 }
 
 void setParameter(Design& d, const std::string& path, double value) {
+    if (const DesignField* f = designNumber(d, path)) {
+        f->set(d, value);
+        return;
+    }
     ElementData* owner = nullptr;
     std::string key;
     double* v = locate(d, path, &owner, &key);
@@ -160,6 +150,8 @@ void setParameter(Design& d, const std::string& path, double value) {
 }
 
 void setBalance(Design& d, const std::string& path) {
+    if (designNumber(d, path))
+        throw DesignError(path, "only element parameters can be \"balance\"");
     ElementData* owner = nullptr;
     std::string key;
     locate(d, path, &owner, &key);
@@ -173,6 +165,8 @@ void setBalance(Design& d, const std::string& path) {
 }
 
 bool isBalanced(const Design& d, const std::string& path) {
+    if (designNumber(d, path))
+        return false;
     Design copy = d;
     ElementData* owner = nullptr;
     std::string key;
@@ -181,9 +175,10 @@ bool isBalanced(const Design& d, const std::string& path) {
 }
 
 std::vector<std::string> parameterPaths(const Design& d) {
-    std::vector<std::string> out{"payload.mass", "damping.viscous", "gravity"};
-    if (d.payload.coordinate == Coordinate::Rotation)
-        out.push_back("payload.arm");
+    std::vector<std::string> out;
+    for (const DesignField& f : designFields())
+        if (f.sweep && f.appliesTo(d))
+            out.push_back(f.path);
     auto addElement = [&](auto&& self, const ElementData& e, const std::string& p) -> void {
         const ElementType* t = findElementType(e.type);
         if (!t)
@@ -204,56 +199,45 @@ std::vector<std::string> parameterPaths(const Design& d) {
 }
 
 ParameterDescription describeParameter(const Design& d, const std::string& path) {
+    ParameterDescription out;
+    if (const DesignField* f = designNumber(d, path)) {
+        out.label = f->label;
+        out.quantity = f->quantity;
+        out.inQUnits = f->inQUnits;
+        out.unit = f->unitFor(d.payload.coordinate);
+        return out;
+    }
     Design copy = d;
     ElementData* owner = nullptr;
     std::string key;
     locate(copy, path, &owner, &key); // validates the path
-    ParameterDescription out;
     const auto segs = parse(path);
-    std::size_t pos = 0;
-    if (const ElementData* e = elementAt(copy, segs, pos, path)) {
-        const ElementType* t = findElementType(e->type);
-        out.element = !e->name.empty() ? e->name : t ? t->label : e->type;
-        if (owner) {
-            const ParamSpec* spec = t->param(key);
-            out.label = spec->label;
-            out.quantity = spec->quantity;
-        } else if (segs[pos].name == "center") {
-            out.label = "Centre";
-            out.quantity = Quantity::Length;
-            out.inQUnits = true;
-        } else {
-            out.label = "Constant " + segs.back().name;
-        }
-        return out;
+    auto nameOf = [](const ElementData& x) {
+        const ElementType* xt = findElementType(x.type);
+        return !x.name.empty() ? x.name : xt ? xt->label : x.type;
+    };
+    const auto& list = segs[0].name == "original" ? copy.original : copy.added;
+    const ElementData* e = &list[static_cast<std::size_t>(segs[0].index)];
+    out.element = nameOf(*e);
+    std::size_t pos = 1;
+    for (; pos < segs.size() && segs[pos].name == "elements"; ++pos) { // series children
+        e = &e->children[static_cast<std::size_t>(segs[pos].index)];
+        out.element += " › " + nameOf(*e);
     }
-    struct Known {
-        const char* path;
-        const char* label;
-        Quantity quantity;
-        bool inQ;
-    };
-    static const Known known[] = {
-        {"gravity", "Gravity", Quantity::Dimensionless, false},
-        {"operating_point", "Operating point", Quantity::Length, true},
-        {"range[0]", "Range start", Quantity::Length, true},
-        {"range[1]", "Range end", Quantity::Length, true},
-        {"payload.mass", "Payload mass", Quantity::Mass, false},
-        {"payload.arm", "Payload arm", Quantity::Length, false},
-        {"damping.viscous", "Damping", Quantity::Dimensionless, false},
-        {"excitation.amplitude", "Excitation amplitude", Quantity::Length, true},
-        {"excitation.f_min", "Lowest frequency", Quantity::Dimensionless, false},
-        {"excitation.f_max", "Highest frequency", Quantity::Dimensionless, false},
-        {"added_recenter.step", "Ratchet step", Quantity::Length, true},
-    };
-    for (const Known& k : known)
-        if (path == k.path) {
-            out.label = k.label;
-            out.quantity = k.quantity;
-            out.inQUnits = k.inQ;
-            return out;
-        }
-    out.label = path;
+    const ElementType* t = findElementType(e->type);
+    if (owner) {
+        const ParamSpec* spec = t->param(key);
+        out.label = spec->label;
+        out.quantity = spec->quantity;
+        if (spec->quantity == Quantity::Coefficient)
+            out.unit = spec->unit;
+    } else if (segs[pos].name == "center") {
+        out.label = "Centre";
+        out.quantity = Quantity::Length;
+        out.inQUnits = true;
+    } else {
+        out.label = "Constant " + segs.back().name;
+    }
     return out;
 }
 

@@ -26,10 +26,14 @@ std::vector<std::string> parameterPaths(const Design& d);
 
 /// What a person calls the parameter at a path, for undo texts and messages.
 struct ParameterDescription {
-    std::string element;  ///< the element's name, else its type's label; empty for design keys
+    /// The element's name, else its type's label ("series › linear spring" for a series
+    /// child); empty for design-level fields.
+    std::string element;
     std::string label;    ///< "Span", "Payload mass", "Centre", "Constant k"
     Quantity quantity = Quantity::Dimensionless; ///< for display units (Length = q units)
     bool inQUnits = false; ///< a position along q (range, operating point, centre, amplitude)
+    /// SI unit text when `quantity` gives none ("Hz", "N·s/m", a coefficient's unit)
+    std::string unit;
 };
 /// Describes the parameter at path; throws DesignError when the path names nothing numeric.
 ParameterDescription describeParameter(const Design& d, const std::string& path);

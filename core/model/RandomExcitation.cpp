@@ -1,6 +1,7 @@
 #include "model/RandomExcitation.hpp"
 
 #include "model/Design.hpp"
+#include "model/DesignFields.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -35,11 +36,13 @@ void validateRandomExcitation(const RandomExcitation& r, const std::string& path
                               "frequencies must increase from one point to the next, got " + g(f) +
                                   " after " + g(r.psd[i - 1][0]));
     }
-    if (!std::isfinite(r.duration) || !(r.duration > 0))
-        throw DesignError(path + ".duration", "must be positive (s), got " + g(r.duration));
-    // The time-domain run holds the whole series in memory (a few doubles per sample).
-    if (r.duration > 3600)
-        throw DesignError(path + ".duration", "at most one hour (3600 s), got " + g(r.duration));
+    // Duration and seed: their bounds are rows of the table of design-level fields.
+    Design holder;
+    holder.excitation.random = r;
+    for (const DesignField& f : designFields())
+        if (f.section() == kRandomSection)
+            if (const std::string problem = fieldProblem(f, holder); !problem.empty())
+                throw DesignError(path + "." + f.key(), problem);
 }
 
 } // namespace isolab
