@@ -2,6 +2,7 @@
 
 #include "AnalysisRunner.h"
 #include "ComfortView.h"
+#include "PointsCsv.h"
 #include "Project.h"
 #include "model/Model.hpp"
 
@@ -17,40 +18,6 @@
 #include <cmath>
 
 namespace isolab {
-
-namespace {
-/// [f, S] pairs of a CSV file (comma, semicolon, tab or space separated; header and # lines
-/// skipped). Throws std::runtime_error naming the line.
-std::vector<std::array<double, 2>> readSpectrumCsv(const QString& path) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly | QIODevice::Text))
-        throw std::runtime_error(QObject::tr("cannot read %1: %2").arg(path, f.errorString()).toStdString());
-    std::vector<std::array<double, 2>> pts;
-    int lineNo = 0;
-    while (!f.atEnd()) {
-        ++lineNo;
-        const QString line = QString::fromUtf8(f.readLine()).trimmed();
-        if (line.isEmpty() || line.startsWith('#'))
-            continue;
-        QStringList cells = line.split(line.contains(';') ? ';' : line.contains(',') ? ',' : '\t');
-        if (cells.size() < 2)
-            cells = line.split(' ', Qt::SkipEmptyParts);
-        bool ok1 = false, ok2 = false;
-        const double x = cells.size() >= 2 ? cells[0].trimmed().toDouble(&ok1) : 0;
-        const double y = cells.size() >= 2 ? cells[1].trimmed().toDouble(&ok2) : 0;
-        if (!ok1 || !ok2) {
-            if (pts.empty())
-                continue; // a header
-            throw std::runtime_error(QObject::tr("%1 line %2: expected two numbers f_hz, S")
-                                         .arg(path)
-                                         .arg(lineNo)
-                                         .toStdString());
-        }
-        pts.push_back({x, y});
-    }
-    return pts;
-}
-} // namespace
 
 ComfortDock::ComfortDock(QMainWindow* window, Project* project, AnalysisRunner* cheap)
     : QObject(window), m_window(window), m_project(project) {
@@ -135,7 +102,7 @@ void ComfortDock::importCsv() {
         std::optional<RandomExcitation> r = m_project->committedDesign().excitation.random;
         if (!r)
             r = RandomExcitation{};
-        r->psd = readSpectrumCsv(path);
+        r->psd = ProjectFile::readSpectrumCsv(path); // the reader of a project file's "csv"
         r->csvFile.clear();
         validateRandomExcitation(*r);
         edit(r, tr("Import floor spectrum"));
