@@ -1,20 +1,16 @@
 #include "ParameterInfo.h"
 
-#include "model/Catalogue.hpp"
-
 #include <QCoreApplication>
-#include <QRegularExpression>
 
 namespace isolab {
 namespace {
 
-QString tr(const char* s) { return QCoreApplication::translate("ParameterInfo", s); }
-
-QString elementName(const ElementData& e) {
-    if (!e.name.empty())
-        return QString::fromStdString(e.name);
-    const ElementType* t = findElementType(e.type);
-    return t ? QString::fromStdString(t->label) : QString::fromStdString(e.type);
+units::DisplayUnit unitOf(Quantity q, bool inQUnits, const std::string& unit, Coordinate c) {
+    if (inQUnits)
+        return units::forCoordinate(c);
+    if (q != Quantity::Dimensionless && q != Quantity::Coefficient)
+        return units::forQuantity(q, c);
+    return {QString::fromStdString(unit), 1.0};
 }
 
 } // namespace
@@ -23,56 +19,37 @@ QString ParameterInfo::title() const {
     return unit.symbol.isEmpty() ? name : QStringLiteral("%1 (%2)").arg(name, unit.symbol);
 }
 
-ParameterInfo parameterInfo(const Design& d, const std::string& pathStd) {
-    const QString path = QString::fromStdString(pathStd);
-    const Coordinate c = d.payload.coordinate;
-    const units::DisplayUnit q = units::forCoordinate(c);
-    if (path == QLatin1String("payload.mass"))
-        return {tr("Payload mass"), units::forQuantity(Quantity::Mass, c)};
-    if (path == QLatin1String("payload.arm"))
-        return {tr("Payload arm"), units::forQuantity(Quantity::Length, c)};
-    if (path == QLatin1String("gravity"))
-        return {tr("Gravity"), {QStringLiteral("m/s²"), 1.0}};
-    if (path == QLatin1String("damping.viscous"))
-        return {tr("Viscous damping"),
-                {c == Coordinate::Rotation ? QStringLiteral("N·m·s/rad") : QStringLiteral("N·s/m"),
-                 1.0}};
-    if (path == QLatin1String("operating_point"))
-        return {tr("Operating point"), q};
+units::DisplayUnit displayUnit(const ParameterDescription& p, Coordinate c) {
+    return unitOf(p.quantity, p.inQUnits, p.unit, c);
+}
 
-    // original[i] / added[i], then any number of series children, then the key.
-    static const QRegularExpression head(QStringLiteral(R"(^(original|added)\[(\d+)\])"));
-    static const QRegularExpression child(QStringLiteral(R"(^\.elements\[(\d+)\])"));
-    const auto m = head.match(path);
-    if (!m.hasMatch())
-        return {path, {QString(), 1.0}};
-    const auto& list = m.captured(1) == QLatin1String("original") ? d.original : d.added;
-    const auto i = m.captured(2).toULongLong();
-    if (i >= list.size())
-        return {path, {QString(), 1.0}};
-    const ElementData* e = &list[i];
-    QString name = elementName(*e);
-    QString rest = path.mid(m.capturedLength());
-    for (auto cm = child.match(rest); cm.hasMatch(); cm = child.match(rest)) {
-        const auto k = cm.captured(1).toULongLong();
-        if (k >= e->children.size())
-            return {path, {QString(), 1.0}};
-        e = &e->children[k];
-        name += QStringLiteral(" › ") + elementName(*e);
-        rest = rest.mid(cm.capturedLength());
+units::DisplayUnit displayUnit(const DesignField& f, Coordinate c) {
+    return unitOf(f.quantity, f.inQUnits, f.unitFor(c), c);
+}
+
+QString fieldText(const DesignField& f, const Design& d, int digits) {
+    switch (f.kind) {
+    case FieldKind::Number: return units::format(f.get(d), displayUnit(f, d.payload.coordinate), digits);
+    case FieldKind::Integer: return QString::number(f.get(d), 'f', 0);
+    case FieldKind::Choice: return QString::fromStdString(f.choiceText(d));
+    case FieldKind::Text: return QString::fromStdString(*f.text(const_cast<Design&>(d)));
     }
-    if (rest == QLatin1String(".center"))
-        return {name + QStringLiteral(" · ") + tr("Centre"), q};
-    if (rest.startsWith(QLatin1String(".constants.")))
-        return {name + QStringLiteral(" · ") + rest.mid(11), {QString(), 1.0}};
-    const ElementType* t = findElementType(e->type);
-    const ParamSpec* spec = t && rest.startsWith(QLatin1Char('.'))
-                                ? t->param(rest.mid(1).toStdString())
-                                : nullptr;
-    if (!spec)
-        return {path, {QString(), 1.0}};
-    return {name + QStringLiteral(" · ") + QString::fromStdString(spec->label),
-            units::forQuantity(spec->quantity, c)};
+    return {};
+}
+
+ParameterInfo parameterInfo(const Design& d, const std::string& path) {
+    ParameterDescription p;
+    try {
+        p = describeParameter(d, path);
+    } catch (const DesignError&) {
+        return {QString::fromStdString(path), {QString(), 1.0}};
+    }
+    const QString label =
+        QCoreApplication::translate("ParameterInfo", p.label.c_str());
+    const QString name = p.element.empty()
+                             ? label
+                             : QString::fromStdString(p.element) + QStringLiteral(" · ") + label;
+    return {name, displayUnit(p, d.payload.coordinate)};
 }
 
 } // namespace isolab

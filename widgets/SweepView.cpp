@@ -5,6 +5,7 @@
 #include "ParameterInfo.h"
 #include "PlotStyle.h"
 #include "ValueSpinBox.h"
+#include "model/DesignFields.hpp"
 #include "model/ParamPath.hpp"
 
 #include <QCheckBox>
@@ -419,7 +420,7 @@ void SweepView::setLoad(const LoadSensitivity& r) {
     m_plot->legend->setVisible(true);
     m_plot->xAxis->setLabel(tr("Payload mass (kg)"));
     m_plot->yAxis->setLabel(tr("fn (Hz)"));
-    m_plotted = QStringLiteral("payload.mass");
+    m_plotted = QString::fromLatin1(fieldpath::kPayloadMass);
     markCurrent();
     m_autoRange->reset();
     if (r.status == "ok")

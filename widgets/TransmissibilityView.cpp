@@ -5,6 +5,7 @@
 #include "PlotStyle.h"
 #include "Units.h"
 #include "ValueSpinBox.h"
+#include "model/DesignFields.hpp"
 
 #include <QCheckBox>
 #include <QHBoxLayout>
@@ -234,11 +235,11 @@ TransmissibilityView::TransmissibilityView(QWidget* parent) : QWidget(parent) {
                 emit excitationEdited(QString::fromLatin1(path), v / factor);
         });
     };
-    edited(m_fMin, "excitation.f_min", 1.0);
-    edited(m_fMax, "excitation.f_max", 1.0);
+    edited(m_fMin, fieldpath::kFMin, 1.0);
+    edited(m_fMax, fieldpath::kFMax, 1.0);
     connect(m_amplitude, &QDoubleSpinBox::valueChanged, this, [this](double v) {
         if (!m_updating)
-            emit excitationEdited(QStringLiteral("excitation.amplitude"), v / m_amplitudeFactor);
+            emit excitationEdited(QString::fromLatin1(fieldpath::kAmplitude), v / m_amplitudeFactor);
     });
     connect(m_points, &QSpinBox::valueChanged, this, [this](int n) {
         if (!m_updating)

@@ -29,14 +29,6 @@ namespace isolab {
 namespace {
 constexpr int kSliderSteps = 1000;
 
-units::DisplayUnit hz() { return {QStringLiteral("Hz"), 1.0}; }
-
-QString coordinateName(Coordinate c) {
-    return c == Coordinate::Rotation ? QStringLiteral("rotation") : QStringLiteral("translation");
-}
-QString orientationName(Orientation o) {
-    return o == Orientation::Horizontal ? QStringLiteral("horizontal") : QStringLiteral("vertical");
-}
 // The largest magnitude a spin box takes (display units): beyond it a value is refused with the
 // reason instead of being clamped silently.
 constexpr double kMaxDisplay = 1e15;
@@ -534,61 +526,11 @@ void ParameterDock::rebuild() {
         break;
     case DesignSelection::Design:
         m_title->setText(tr("Design"));
-        addText(tr("Title"), QString::fromStdString(d.title), [this](const QString& v) {
-            Design x = m_project->committedDesign();
-            x.title = v.toStdString();
-            return tryEditDesign(x, tr("Edit title"));
-        }, true);
-        addText(tr("Description"), QString::fromStdString(d.description),
-                [this](const QString& v) {
-                    Design x = m_project->committedDesign();
-                    x.description = v.toStdString();
-                    return tryEditDesign(x, tr("Edit description"));
-                }, true);
-        addNumber("operating_point", tr("Operating point"), units::forCoordinate(c), false,
-                  Bound::Any,
-                  tr("Where the stable equilibrium is looked for"), false);
-        addNumber("range[0]", tr("Range from"), units::forCoordinate(c), false, Bound::Any,
-                  tr("Lower end of the analysed range of q"), false);
-        addNumber("range[1]", tr("Range to"), units::forCoordinate(c), false, Bound::Any,
-                  tr("Upper end of the analysed range of q"), false);
-        addNumber("excitation.amplitude", tr("Excitation amplitude"), units::forCoordinate(c),
-                  true, Bound::Positive, tr("Base amplitude Y"), false);
-        addNumber("excitation.f_min", tr("Frequency from"), hz(), true, Bound::Positive,
-                  tr("FRF grid start"), false);
-        addNumber("excitation.f_max", tr("Frequency to"), hz(), true, Bound::Positive,
-                  tr("FRF grid end"), false);
+        addDesignFieldRows(FieldPanel::Design);
         break;
     case DesignSelection::Payload:
         m_title->setText(tr("Payload and damping"));
-        addNumber("payload.mass", tr("Mass"), {QStringLiteral("kg"), 1.0}, true, Bound::Positive,
-                  tr("Isolated mass"), false);
-        addChoice(tr("Coordinate"), {"translation", "rotation"}, coordinateName(c),
-                  [this](const QString& v) {
-                      Design x = m_project->committedDesign();
-                      x.payload.coordinate =
-                          v == "rotation" ? Coordinate::Rotation : Coordinate::Translation;
-                      if (!tryEditDesign(x, tr("Set coordinate %1").arg(v)))
-                          refreshValues();
-                  });
-        addChoice(tr("Orientation"), {"vertical", "horizontal"},
-                  orientationName(d.payload.orientation), [this](const QString& v) {
-                      Design x = m_project->committedDesign();
-                      x.payload.orientation =
-                          v == "horizontal" ? Orientation::Horizontal : Orientation::Vertical;
-                      if (!tryEditDesign(x, tr("Set orientation %1").arg(v)))
-                          refreshValues();
-                  });
-        if (c == Coordinate::Rotation)
-            addNumber("payload.arm", tr("Arm"), {QStringLiteral("mm"), 1e3}, false, Bound::Positive,
-                      tr("Distance of the payload from the hinge"), false);
-        addNumber("gravity", tr("Gravity"), {QStringLiteral("m/s²"), 1.0}, false,
-                  Bound::NonNegative,
-                  tr("Gravitational acceleration"), false);
-        addNumber("damping.viscous", tr("Viscous damping"),
-                  {c == Coordinate::Rotation ? QStringLiteral("N·m·s/rad") : QStringLiteral("N·s/m"),
-                   1.0},
-                  false, Bound::NonNegative, tr("Viscous damping coefficient c"), false);
+        addDesignFieldRows(FieldPanel::Payload);
         break;
     case DesignSelection::Element: {
         const auto& list = m_selection.added ? d.added : d.original;

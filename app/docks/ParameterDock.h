@@ -4,6 +4,7 @@
 // allowed. Values are shown in engineering units and stored SI; a refused value shows why.
 #include "docks/DesignTreeDock.h"
 #include "Units.h"
+#include "model/DesignFields.hpp"
 #include "model/Catalogue.hpp"
 
 #include <QDockWidget>
@@ -67,6 +68,8 @@ private:
     void addChoice(const QString& label, const QStringList& values, const QString& current,
                    std::function<void(const QString&)> apply);
     void addElementRows(const ElementData& e, const QString& path, Coordinate c);
+    /// The rows of one panel section from the table of design-level fields (DesignFieldRows.cpp).
+    void addDesignFieldRows(FieldPanel panel);
     void commit(const QString& path, double si);
     void showError(const QString& message);
     double sliderToValue(const Row& r, int pos) const;

@@ -25,7 +25,7 @@ QString className(const std::optional<int>& c) {
 /// owns the plot and is never shown.
 Figure plotFigure(const QString& caption, int w, int h, bool spectra, const ComfortResult& r) {
     auto view = std::make_unique<ComfortView>();
-    view->resize(w, h);
+    view->resize(w, h); // drawn at the report's size
     QCustomPlot* p = spectra ? view->spectraPlot() : view->vcPlot();
     p->resize(w, h);
     p->setInteractions(QCP::Interactions());
@@ -33,13 +33,7 @@ Figure plotFigure(const QString& caption, int w, int h, bool spectra, const Comf
         ComfortView::drawSpectra(p, r);
     else
         ComfortView::drawVc(p, r);
-    Figure f;
-    f.caption = caption;
-    f.owner = std::move(view);
-    f.plot = p;
-    f.width = w;
-    f.height = h;
-    return f;
+    return makeFigure(std::move(view), p, caption, w, h);
 }
 
 } // namespace

@@ -27,6 +27,17 @@ std::vector<double> logGrid(const Design& d, int n) {
     return f;
 }
 
+/// "combined: free response: STATUS (reason)" when a run did not end "ok".
+template <class Run>
+void noteStatus(QStringList& notes, const QString& who, const QString& what, const Run& r) {
+    if (r.status == "ok")
+        return;
+    notes << QStringLiteral("%1: %2: %3%4")
+                 .arg(who, what, QString::fromStdString(r.status),
+                      r.reason.empty() ? QString()
+                                       : QStringLiteral(" (%1)").arg(QString::fromStdString(r.reason)));
+}
+
 /// Linear FRF, stepped-sine FRF and free response of one system; notes say what failed.
 void dynamics(SystemResults& s, const ReportOptions& o, double initial, double duration,
               const Progress& progress, const QString& who, QStringList& notes) {
@@ -52,13 +63,7 @@ void dynamics(SystemResults& s, const ReportOptions& o, double initial, double d
             fo.direction = SweepDirection::Both;
             fo.maxWallSeconds = o.maxWallSeconds;
             s.time = timeFrf(m, st, fo, slice(progress, 0.0, 0.95));
-            if (s.time->status != "ok")
-                notes << QStringLiteral("%1: time-domain transmissibility: %2%3")
-                             .arg(who, QString::fromStdString(s.time->status),
-                                  s.time->reason.empty()
-                                      ? QString()
-                                      : QStringLiteral(" (%1)").arg(
-                                            QString::fromStdString(s.time->reason)));
+            noteStatus(notes, who, QStringLiteral("time-domain transmissibility"), *s.time);
         } catch (const std::exception& e) {
             notes << QStringLiteral("%1: time-domain transmissibility: %2").arg(who, e.what());
         }
@@ -68,13 +73,7 @@ void dynamics(SystemResults& s, const ReportOptions& o, double initial, double d
     try {
         s.freeInitial = initial;
         s.free = freeResponse(m, st, initial, duration, 2000, slice(progress, 0.95, 1.0));
-        if (s.free->status != "ok")
-            notes << QStringLiteral("%1: free response: %2%3")
-                         .arg(who, QString::fromStdString(s.free->status),
-                              s.free->reason.empty()
-                                  ? QString()
-                                  : QStringLiteral(" (%1)").arg(
-                                        QString::fromStdString(s.free->reason)));
+        noteStatus(notes, who, QStringLiteral("free response"), *s.free);
     } catch (const std::exception& e) {
         notes << QStringLiteral("%1: free response: %2").arg(who, e.what());
     }

@@ -58,17 +58,11 @@ void finish(QCustomPlot* p) {
 
 Figure fromView(std::unique_ptr<QWidget> owner, QCustomPlot* plot, const QString& caption, int w,
                 int h) {
-    Figure f;
     owner->resize(w, h);
     plot->resize(w, h);
     finish(plot);
     plot->replot();
-    f.caption = caption;
-    f.owner = std::move(owner);
-    f.plot = plot;
-    f.width = w;
-    f.height = h;
-    return f;
+    return makeFigure(std::move(owner), plot, caption, w, h);
 }
 
 Figure transmissibility(const ReportData& d, int w, int h) {
@@ -201,6 +195,19 @@ std::vector<Figure> buildFigures(const ReportData& d, int w, int h) {
     if (s.free && !s.free->t.empty())
         figs.push_back(freeResponseFigure(d, w, h));
     return figs;
+}
+
+Figure makeFigure(std::unique_ptr<QWidget> owner, QCustomPlot* plot, const QString& caption,
+                  int w, int h) {
+    owner->resize(w, h);
+    plot->resize(w, h);
+    Figure f;
+    f.caption = caption;
+    f.owner = std::move(owner);
+    f.plot = plot;
+    f.width = w;
+    f.height = h;
+    return f;
 }
 
 } // namespace isolab::report

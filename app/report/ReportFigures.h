@@ -20,6 +20,10 @@ struct Figure {
     int width = 0, height = 0;       ///< drawing size in report pixels
 };
 
+/// A figure of `plot` (drawn by `owner`, which it keeps alive) at w × h report pixels.
+Figure makeFigure(std::unique_ptr<QWidget> owner, QCustomPlot* plot, const QString& caption,
+                  int w, int h);
+
 /// Potentials, force & stiffness, fn vs amplitude, transmissibility, free response: those the
 /// data allows (an invalid design has none). `width`/`height` in pixels of the PDF device.
 std::vector<Figure> buildFigures(const ReportData& d, int width, int height);

@@ -1,6 +1,8 @@
 #include "report/ReportTables.h"
 
+#include "ParameterInfo.h"
 #include "Units.h"
+#include "model/DesignFields.hpp"
 #include "model/Catalogue.hpp"
 
 #include <QLocale>
@@ -24,10 +26,6 @@ QString fmt(double si, const units::DisplayUnit& u, int digits = 4) {
 }
 QString fmt(const std::optional<double>& si, const units::DisplayUnit& u, int digits = 4) {
     return si ? units::format(*si, u, digits) : kDash;
-}
-
-QString coordinateName(Coordinate c) {
-    return c == Coordinate::Rotation ? QStringLiteral("rotation") : QStringLiteral("translation");
 }
 
 QString row(const QStringList& cells, const QString& cls = {}) {
@@ -172,8 +170,6 @@ QString styleSheet() {
 
 QString titleBlock(const ReportData& d) {
     const Design& des = d.design;
-    const Coordinate c = des.payload.coordinate;
-    const auto qu = units::forCoordinate(c);
     QString h;
     h += QStringLiteral("<h1>%1</h1>")
              .arg(des.title.empty() ? QStringLiteral("Untitled design") : esc(des.title));
@@ -201,40 +197,21 @@ QString titleBlock(const ReportData& d) {
                         "<td class=\"headline\" width=\"14%\" align=\"right\"><span style=\"font-size:10.5pt\">%2</span></td></tr></table>")
              .arg(headline, badge);
 
-    const QString mass = fmt(des.payload.mass, unit(QStringLiteral("kg")));
-    QString payload = QStringLiteral("%1, %2, %3").arg(mass, coordinateName(c),
-                                                      des.payload.orientation == Orientation::Vertical
-                                                          ? QStringLiteral("vertical")
-                                                          : QStringLiteral("horizontal"));
-    if (c == Coordinate::Rotation)
-        payload += QStringLiteral(", arm %1").arg(fmt(des.payload.arm, unit(QStringLiteral("mm"), 1e3)));
-    const QString damping = fmt(des.viscousDamping, unit(c == Coordinate::Rotation
-                                                             ? QStringLiteral("N·m·s/rad")
-                                                             : QStringLiteral("N·s/m")));
-    QString recenter = QStringLiteral("none");
-    if (des.recenter.mode == RecenterMode::Continuous)
-        recenter = QStringLiteral("continuous");
-    else if (des.recenter.mode == RecenterMode::Ratchet)
-        recenter = QStringLiteral("ratchet, step %1").arg(fmt(des.recenter.step, qu));
-    const Excitation& ex = des.excitation;
-    const int points = d.options.frfPoints > 0 ? d.options.frfPoints : ex.points;
-    const QString excitation = QStringLiteral("amplitude %1, %2 … %3, %4 frequencies")
-                                   .arg(fmt(ex.amplitude, qu), hzText(ex.fMin), hzText(ex.fMax))
-                                   .arg(points);
     const QString file = d.options.fileName.isEmpty() ? QStringLiteral("unsaved design")
                                                       : esc(d.options.fileName);
-    const QList<QPair<QString, QString>> facts = {
+    QList<QPair<QString, QString>> facts = {
         {QStringLiteral("Date"), QLocale::c().toString(d.date, QStringLiteral("yyyy-MM-dd HH:mm"))},
         {QStringLiteral("File"), file},
         {QStringLiteral("Program"), QStringLiteral("Isolab %1").arg(QStringLiteral(ISOLAB_VERSION))},
-        {QStringLiteral("Payload"), payload},
-        {QStringLiteral("Gravity"), fmt(des.gravity, unit(QStringLiteral("m/s²")))},
-        {QStringLiteral("Viscous damping"), damping},
-        {QStringLiteral("Operating point"), fmt(des.operatingPoint, qu)},
-        {QStringLiteral("Range"), QStringLiteral("%1 … %2").arg(fmt(des.range[0], qu), fmt(des.range[1], qu))},
-        {QStringLiteral("Excitation"), excitation},
-        {QStringLiteral("Re-centring"), recenter},
     };
+    // Every design-level field that means something here, as the file holds it (the frequency
+    // count as analysed: the report may override it).
+    Design shown = des;
+    if (d.options.frfPoints > 0)
+        shown.excitation.points = d.options.frfPoints;
+    for (const DesignField& f : designFields())
+        if (f.kind != FieldKind::Text && f.appliesTo(shown) && f.writtenFor(shown))
+            facts.append({esc(QString::fromUtf8(f.label)), esc(fieldText(f, shown))});
     h += QStringLiteral("<table width=\"100%\">");
     for (int i = 0; i < facts.size(); i += 2) {
         h += QStringLiteral("<tr><td class=\"key\" width=\"19%\">%1</td><td width=\"31%\">%2</td>")
