@@ -1,4 +1,5 @@
 // ProjectFile: the .isolab format of SPEC §2 (read, validate, migrate, write, examples).
+#include "PointsCsv.h"
 #include "ProjectFile.h"
 #include "model/Model.hpp"
 
@@ -392,6 +393,40 @@ private slots:
         doc.design.added[0].numbers["free_length"] = 1e-3;
         const ProjectDocument back = ProjectFile::fromJson(ProjectFile::toJson(doc), "x");
         QVERIFY(back.design == doc.design);
+    }
+
+    // One CSV reader for the project file, the force-table dialog and the comfort dock's
+    // spectrum import: the same separators, header skipping and line-numbered messages.
+    void csvReadersShareTheProjectReader() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("s.csv");
+        auto writeFile = [&](const QByteArray& text) {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(text);
+        };
+        writeFile("f_hz;S\n1;0.5\n# comment\n10;0.25\n");
+        const auto psd = ProjectFile::readSpectrumCsv(path);
+        QCOMPARE(psd.size(), std::size_t(2));
+        QCOMPARE(psd[1][0], 10.0);
+        QCOMPARE(psd[1][1], 0.25);
+        writeFile("f_hz, S\n1, 0.5\n2, x\n");
+        try {
+            ProjectFile::readSpectrumCsv(path);
+            QFAIL("accepted");
+        } catch (const ProjectFileError& e) {
+            QCOMPARE(e.file(), path);
+            QVERIFY2(e.reason().contains("line 3: expected two numbers f_hz, S"), qPrintable(e.message()));
+        }
+        writeFile("q F\n0 0\n0 1\n"); // the same file as a force table: q does not increase
+        try {
+            ProjectFile::readPointsCsv(path);
+            QFAIL("accepted");
+        } catch (const ProjectFileError& e) {
+            QCOMPARE(e.path(), QStringLiteral("points[1][0]"));
+            QVERIFY2(e.reason().contains("must increase"), qPrintable(e.message()));
+        }
+        QVERIFY_THROWS_EXCEPTION(ProjectFileError, ProjectFile::readSpectrumCsv(dir.filePath("none.csv")));
     }
 };
 
