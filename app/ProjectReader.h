@@ -54,25 +54,23 @@ private:
             fail(path, "expected a whole number, got " + describe(v));
         return static_cast<int>(x);
     }
-    QString string(const QJsonValue& v, const QString& path) const {
-        if (!v.isString())
-            fail(path, "expected a text string, got " + describe(v));
-        return v.toString();
+    /// Fails with "expected WHAT, got …" unless `ok`; the typed reads below are
+    /// `expect(type matches), value`.
+    void expect(bool ok, const QJsonValue& v, const QString& path, const char* what) const {
+        if (!ok)
+            fail(path, QStringLiteral("expected %1, got ").arg(QLatin1String(what)) + describe(v));
     }
-    bool boolean(const QJsonValue& v, const QString& path) const {
-        if (!v.isBool())
-            fail(path, "expected true or false, got " + describe(v));
-        return v.toBool();
+    QString string(const QJsonValue& v, const QString& p) const {
+        return expect(v.isString(), v, p, "a text string"), v.toString();
     }
-    QJsonObject object(const QJsonValue& v, const QString& path) const {
-        if (!v.isObject())
-            fail(path, "expected an object {...}, got " + describe(v));
-        return v.toObject();
+    bool boolean(const QJsonValue& v, const QString& p) const {
+        return expect(v.isBool(), v, p, "true or false"), v.toBool();
     }
-    QJsonArray array(const QJsonValue& v, const QString& path) const {
-        if (!v.isArray())
-            fail(path, "expected a list [...], got " + describe(v));
-        return v.toArray();
+    QJsonObject object(const QJsonValue& v, const QString& p) const {
+        return expect(v.isObject(), v, p, "an object {...}"), v.toObject();
+    }
+    QJsonArray array(const QJsonValue& v, const QString& p) const {
+        return expect(v.isArray(), v, p, "a list [...]"), v.toArray();
     }
     QString choice(const QJsonValue& v, const QString& path, const QStringList& values) const {
         const QString t = string(v, path);

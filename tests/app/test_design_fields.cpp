@@ -129,6 +129,14 @@ Design readBack(const Design& d, QStringList* warnings = nullptr) {
     return back.design;
 }
 
+/// One data row ("path") per field of the table that `keep` accepts.
+void fieldRows(const std::function<bool(const DesignField&)>& keep) {
+    QTest::addColumn<QString>("path");
+    for (const DesignField& f : designFields())
+        if (keep(f))
+            QTest::newRow(f.path) << QString::fromLatin1(f.path);
+}
+
 /// The path and message validateDesignValues reports ("" when the design passes).
 std::pair<std::string, std::string> designError(const Design& d) {
     try {
@@ -174,11 +182,7 @@ private slots:
     }
 
     // Every row, changed from its value, is written at its path and read back unchanged.
-    void everyFieldRoundTrips_data() {
-        QTest::addColumn<QString>("path");
-        for (const DesignField& f : designFields())
-            QTest::newRow(f.path) << QString::fromLatin1(f.path);
-    }
+    void everyFieldRoundTrips_data() { fieldRows([](const DesignField&) { return true; }); }
     void everyFieldRoundTrips() {
         QFETCH(QString, path);
         const DesignField& f = designField(path.toStdString());
@@ -221,10 +225,7 @@ private slots:
 
     // Each bound gives an error naming the JSON path, in validation and when reading a file.
     void everyBoundNamesItsPath_data() {
-        QTest::addColumn<QString>("path");
-        for (const DesignField& f : designFields())
-            if (f.bound != Bound::Any)
-                QTest::newRow(f.path) << QString::fromLatin1(f.path);
+        fieldRows([](const DesignField& f) { return f.bound != Bound::Any; });
     }
     void everyBoundNamesItsPath() {
         QFETCH(QString, path);
