@@ -70,8 +70,8 @@ bool Project::setParameters(const QList<ParamChange>& changes, const QString& te
     try {
         for (const ParamChange& c : changes) {
             SetParameterCommand::Change ch;
-            ch.path = c.path;
-            const std::string p = c.path.toStdString();
+            ch.path = QString::fromStdString(c.path);
+            const std::string& p = c.path;
             ch.oldBalanced = isBalanced(m_design, p);
             ch.oldValue = ch.oldBalanced ? 0.0 : getParameter(m_design, p);
             ch.newValue = c.value;
@@ -95,14 +95,15 @@ bool Project::setParameters(const QList<ParamChange>& changes, const QString& te
     }
     QString name = text;
     if (name.isEmpty())
-        name = changes.size() == 1 ? tr("Set %1").arg(parameterTitle(changes.front().path))
+        name = changes.size() == 1 ? tr("Set %1").arg(
+                                         parameterTitle(QString::fromStdString(changes.front().path)))
                                    : tr("Set %1 parameters").arg(changes.size());
     m_undo->push(new SetParameterCommand(this, list, name));
     return true;
 }
 
 bool Project::setParameter(const QString& path, double value, QString* error) {
-    return setParameters({{path, value}}, {}, error);
+    return setParameters({{path.toStdString(), value}}, {}, error);
 }
 
 bool Project::setBalanced(const QString& path, bool balanced, QString* error) {
@@ -143,7 +144,7 @@ void Project::preview(const QList<ParamChange>& changes) {
     Design d = m_design;
     try {
         for (const ParamChange& c : changes)
-            isolab::setParameter(d, c.path.toStdString(), c.value);
+            isolab::setParameter(d, c.path, c.value);
     } catch (const DesignError&) {
         return;
     }
@@ -162,12 +163,12 @@ bool Project::commitPreview(const QList<ParamChange>& changes, QString* error) {
     // Name what the drag changed (a two-way handle also reports the axis that did not move).
     QStringList moved;
     for (const ParamChange& c : changes) {
-        const std::string p = c.path.toStdString();
+        const QString path = QString::fromStdString(c.path);
         try {
-            if (isBalanced(m_design, p) || getParameter(m_design, p) != c.value)
-                moved << parameterTitle(c.path);
+            if (isBalanced(m_design, c.path) || getParameter(m_design, c.path) != c.value)
+                moved << parameterTitle(path);
         } catch (const DesignError&) {
-            moved << c.path; // setParameters reports it
+            moved << path; // setParameters reports it
         }
     }
     QString text = tr("Drag handle");

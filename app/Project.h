@@ -2,7 +2,7 @@
 // The document: owns the core design, its file name, dirty state and the one undo stack. Every
 // edit goes through the stack (generic commands); a drag previews without the stack and pushes
 // exactly one command on release. Everything else observes designChanged().
-#include "PotentialEditor.h" // ParamChange
+#include "model/ParamChange.hpp"
 #include "model/Design.hpp"
 
 #include <QJsonObject>

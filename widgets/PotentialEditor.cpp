@@ -453,7 +453,8 @@ QList<ParamChange> PotentialEditor::changesFor(const QPointF& offset, bool fine)
     };
     QList<ParamChange> out;
     if (!h.xPath.isEmpty() && dx != 0.0)
-        out.push_back({h.xPath, units::roundSignificant(move(h.xValue, dx, h.xLog), digits)});
+        out.push_back(
+            {h.xPath.toStdString(), units::roundSignificant(move(h.xValue, dx, h.xLog), digits)});
     if (!h.yPath.isEmpty() && offset.y() != 0.0) {
         // The added potential is proportional to the vertical parameter (spring rate, mass,
         // dipole moment): scale it so the curve passes through the pointer at the handle.
@@ -469,7 +470,7 @@ QList<ParamChange> PotentialEditor::changesFor(const QPointF& offset, bool fine)
             const double sign = m_dragY0 <= 0 ? 1.0 : -1.0; // away from zero: more
             v = move(h.yValue, offset.y() * sign, h.yLog);
         }
-        out.push_back({h.yPath, units::roundSignificant(v, digits)});
+        out.push_back({h.yPath.toStdString(), units::roundSignificant(v, digits)});
     }
     return out;
 }

@@ -8,6 +8,7 @@
 // significant digits. The view fits the total potential on every change until the user zooms or
 // pans by hand (Fit or a double-click returns to following the design).
 #include "analysis/Statics.hpp"
+#include "model/ParamChange.hpp"
 
 #include <QList>
 #include <QString>
@@ -22,13 +23,6 @@ class QCPItemText;
 class QToolButton;
 
 namespace isolab {
-
-/// One parameter change asked for by a drag.
-struct ParamChange {
-    QString path;
-    double value = 0;
-    bool operator==(const ParamChange&) const = default;
-};
 
 /// A drag handle: which parameters its horizontal and vertical motion moves.
 struct HandleSpec {

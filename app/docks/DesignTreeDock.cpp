@@ -1,8 +1,11 @@
 #include "docks/DesignTreeDock.h"
 
 #include "Project.h"
+#include "model/BalanceFix.hpp"
 #include "model/Catalogue.hpp"
 #include "model/ElementDefaults.hpp"
+#include "model/ElementPath.hpp"
+#include "model/Model.hpp"
 
 #include <QHeaderView>
 #include <QInputDialog>
@@ -11,6 +14,8 @@
 #include <QToolButton>
 #include <QTreeWidget>
 #include <QVBoxLayout>
+
+#include <optional>
 
 namespace isolab {
 namespace {
@@ -23,39 +28,18 @@ QString elementTitle(const ElementData& e) {
     const QString type = t ? QString::fromStdString(t->label) : QString::fromStdString(e.type);
     return e.name.empty() ? type : QStringLiteral("%1 — %2").arg(QString::fromStdString(e.name), type);
 }
-// Only one "balance" per design: an added or duplicated element gets fixed values instead,
-// its series children too.
-void dropBalance(ElementData& e) {
-    for (const auto& key : e.balance)
-        e.numbers[key] = 0.0;
-    e.balance.clear();
-    for (ElementData& child : e.children)
-        dropBalance(child);
-}
-// Counts the tree's item handlers on the stack (see requestSync).
-class HandlerScope {
-public:
-    explicit HandlerScope(int& depth) : m_depth(depth) { ++m_depth; }
-    ~HandlerScope() { --m_depth; }
-    HandlerScope(const HandlerScope&) = delete;
-    HandlerScope& operator=(const HandlerScope&) = delete;
-
-private:
-    int& m_depth;
-};
 } // namespace
 
 ElementData* DesignTreeDock::selectedElement(Design& d) const {
     if (m_selection.kind != DesignSelection::Element)
         return nullptr;
-    auto& list = m_selection.added ? d.added : d.original;
-    if (m_selection.index < 0 || m_selection.index >= static_cast<int>(list.size()))
+    if (m_selection.index < 0)
         return nullptr;
-    return &list[static_cast<std::size_t>(m_selection.index)];
+    return findElement(d, {m_selection.added, static_cast<std::size_t>(m_selection.index), {}});
 }
 
 DesignTreeDock::DesignTreeDock(Project* project, QWidget* parent)
-    : QDockWidget(tr("Design"), parent), m_project(project) {
+    : QDockWidget(tr("Design"), parent), m_project(project), m_deferred(this, [this] { sync(); }) {
     setObjectName("DesignTreeDock");
     auto* w = new QWidget(this);
     auto* lay = new QVBoxLayout(w);
@@ -91,7 +75,7 @@ DesignTreeDock::DesignTreeDock(Project* project, QWidget* parent)
     connect(m_tree, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* it) {
         if (m_rebuilding)
             return;
-        const HandlerScope scope(m_handlerDepth);
+        const auto scope = m_deferred.scope();
         DesignSelection s;
         if (it) {
             s.kind = static_cast<DesignSelection::Kind>(it->data(0, kKindRole).toInt());
@@ -108,7 +92,7 @@ DesignTreeDock::DesignTreeDock(Project* project, QWidget* parent)
             &DesignTreeDock::showContextMenu);
     connect(project, &Project::designChanged, this, [this] {
         if (!m_project->isPreviewing())
-            requestSync();
+            m_deferred.request();
     });
     rebuild();
 }
@@ -133,27 +117,10 @@ QMenu* DesignTreeDock::paletteMenu(bool added, QWidget* parent) {
     return menu;
 }
 
-void DesignTreeDock::requestSync() {
-    if (m_handlerDepth == 0) {
-        sync();
-        return;
-    }
-    // The check box click that got here is still inside QTreeWidgetItem::setData and the view's
-    // mouse/key handler: deleting its item now is a use after free (issue 13, item 2).
-    if (m_syncQueued)
-        return;
-    m_syncQueued = true;
-    QMetaObject::invokeMethod(
-        this,
-        [this] {
-            if (m_syncQueued)
-                sync();
-        },
-        Qt::QueuedConnection);
-}
-
 void DesignTreeDock::sync() {
-    m_syncQueued = false;
+    // The check box click that asked for it may still be inside QTreeWidgetItem::setData and
+    // the view's mouse/key handler: m_deferred only runs this when that has returned.
+    m_deferred.clearQueued();
     if (!updateInPlace())
         rebuild();
 }
@@ -222,7 +189,7 @@ void DesignTreeDock::rebuild() {
 }
 
 void DesignTreeDock::select(const DesignSelection& s) {
-    if (m_syncQueued && m_handlerDepth == 0)
+    if (m_deferred.isQueued() && !m_deferred.inHandler())
         sync(); // the item to select may not be in the tree yet
     QTreeWidgetItemIterator it(m_tree);
     for (; *it; ++it) {
@@ -257,7 +224,7 @@ void DesignTreeDock::addElement(bool added, const QString& type) {
         for (const auto& x : *l)
             hasBalance = hasBalance || !x.balance.empty();
     if (hasBalance || added)
-        dropBalance(e);
+        fixBalance(e); // only one "balance" per design
     list.push_back(e);
     const ElementType* t = findElementType(e.type);
     m_project->editDesign(d, tr("Add %1").arg(t ? QString::fromStdString(t->label) : type));
@@ -283,7 +250,16 @@ void DesignTreeDock::duplicateSelected() {
     if (!e)
         return;
     ElementData copy = *e;
-    dropBalance(copy);
+    // Only one "balance" per design: the copy keeps the value the original's balance solved
+    // (the catalogue's default when the design does not build), never 0.
+    std::optional<Model> solved;
+    try {
+        solved = Model::build(d);
+    } catch (const DesignError&) {
+    }
+    fixBalance(copy, solved ? findElement(solved->design(), {m_selection.added,
+                                                             std::size_t(m_selection.index), {}})
+                            : nullptr);
     auto& list = m_selection.added ? d.added : d.original;
     list.insert(list.begin() + m_selection.index + 1, copy);
     const DesignSelection s{DesignSelection::Element, m_selection.added, m_selection.index + 1};
@@ -327,7 +303,7 @@ void DesignTreeDock::renameSelected(const QString& name) {
 void DesignTreeDock::onItemChanged(QTreeWidgetItem* item, int) {
     if (m_rebuilding || item->data(0, kKindRole).toInt() != DesignSelection::Element)
         return;
-    const HandlerScope scope(m_handlerDepth);
+    const auto scope = m_deferred.scope();
     const DesignSelection s{DesignSelection::Element, item->data(0, kAddedRole).toBool(),
                             item->data(0, kIndexRole).toInt()};
     const auto& list = s.added ? m_project->committedDesign().added

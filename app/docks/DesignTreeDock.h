@@ -1,6 +1,7 @@
 #pragma once
 // The design tree: payload, damping, the original and the added system with their elements.
 // Add (from the catalogue palette), remove, duplicate, reorder, rename, enable/disable.
+#include "docks/DeferredUpdate.h"
 #include "model/Design.hpp"
 
 #include <QDockWidget>
@@ -43,9 +44,9 @@ signals:
 
 private:
     /// Brings the tree up to the committed design: in place when only texts and check states
-    /// changed (the items survive), else a rebuild. From inside the tree's own item handlers
-    /// (the view is still using the item that emitted), once they have returned.
-    void requestSync();
+    /// changed (the items survive), else a rebuild. Asked for through m_deferred: from inside
+    /// the tree's own item handlers (the view still uses the item that emitted) it runs once
+    /// they have returned.
     void sync();
     /// Updates texts and check states in place; false when the shape differs.
     bool updateInPlace();
@@ -61,8 +62,8 @@ private:
     QToolBar* m_toolbar;
     DesignSelection m_selection;
     bool m_rebuilding = false;
-    int m_handlerDepth = 0;  ///< > 0 while a handler of the tree's item signals runs
-    bool m_syncQueued = false;
+    /// sync(), deferred while a handler of the tree's item signals runs.
+    DeferredUpdate m_deferred;
 };
 
 } // namespace isolab

@@ -4,6 +4,7 @@
 #include "PointsCsv.h"
 #include "ProjectFile.h"
 #include "Units.h"
+#include "model/ElementPath.hpp"
 #include "model/Model.hpp"
 
 #include <QDialogButtonBox>
@@ -12,7 +13,6 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
-#include <QRegularExpression>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -92,28 +92,14 @@ ForceTableDialog::ForceTableDialog(Project* project, const QString& elementPath,
 }
 
 ElementData* ForceTableDialog::element(Design& d) const {
-    static const QRegularExpression head(QStringLiteral("^(added|original)\\[(\\d+)\\]"));
-    static const QRegularExpression child(QStringLiteral("^\\.elements\\[(\\d+)\\]"));
-    QRegularExpressionMatch m = head.match(m_path);
-    if (!m.hasMatch())
+    try {
+        const auto parts = splitElementPath(m_path.toStdString());
+        ElementData* e = parts && parts->rest.empty() ? findElement(d, parts->element) : nullptr;
+        const ElementType* t = e ? findElementType(e->type) : nullptr;
+        return t && t->hasTable ? e : nullptr; // the element may have changed type meanwhile
+    } catch (const DesignError&) {
         return nullptr;
-    auto& list = m.captured(1) == QLatin1String("added") ? d.added : d.original;
-    std::size_t i = m.captured(2).toULongLong();
-    if (i >= list.size())
-        return nullptr;
-    ElementData* e = &list[i];
-    QString rest = m_path.mid(m.capturedLength());
-    while (!rest.isEmpty()) {
-        m = child.match(rest);
-        if (!m.hasMatch())
-            return nullptr;
-        i = m.captured(1).toULongLong();
-        if (i >= e->children.size())
-            return nullptr;
-        e = &e->children[i];
-        rest = rest.mid(m.capturedLength());
     }
-    return e->type == "force_table" ? e : nullptr;
 }
 
 QString ForceTableDialog::errorText() const {

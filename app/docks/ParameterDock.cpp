@@ -5,6 +5,7 @@
 #include "ValueSpinBox.h"
 #include "docks/ForceTableDialog.h"
 #include "model/Catalogue.hpp"
+#include "model/ElementPath.hpp"
 #include "model/Model.hpp"
 #include "model/ParamPath.hpp"
 
@@ -41,22 +42,11 @@ QString orientationName(Orientation o) {
 // reason instead of being clamped silently.
 constexpr double kMaxDisplay = 1e15;
 
-// Counts the panel's own handlers on the stack: a rebuild asked for meanwhile is deferred, so a
-// widget is never deleted under the signal it is emitting.
-class HandlerScope {
-public:
-    explicit HandlerScope(int& depth) : m_depth(depth) { ++m_depth; }
-    ~HandlerScope() { --m_depth; }
-    HandlerScope(const HandlerScope&) = delete;
-    HandlerScope& operator=(const HandlerScope&) = delete;
-
-private:
-    int& m_depth;
-};
 } // namespace
 
 ParameterDock::ParameterDock(Project* project, QWidget* parent)
-    : QDockWidget(tr("Parameters"), parent), m_project(project) {
+    : QDockWidget(tr("Parameters"), parent), m_project(project),
+      m_deferred(this, [this] { rebuild(); }) {
     setObjectName("ParameterDock");
     auto* outer = new QWidget(this);
     auto* lay = new QVBoxLayout(outer);
@@ -84,7 +74,7 @@ ParameterDock::ParameterDock(Project* project, QWidget* parent)
         if (m_project->isPreviewing() || structureKey() == m_structureKey)
             refreshValues();
         else
-            requestRebuild();
+            m_deferred.request();
     });
     rebuild();
 }
@@ -98,24 +88,7 @@ void ParameterDock::setSelection(const DesignSelection& s) {
     }
     m_selection = s;
     m_error->setVisible(false);
-    requestRebuild();
-}
-
-void ParameterDock::requestRebuild() {
-    if (m_handlerDepth == 0) {
-        rebuild();
-        return;
-    }
-    if (m_rebuildQueued)
-        return;
-    m_rebuildQueued = true;
-    QMetaObject::invokeMethod(
-        this,
-        [this] {
-            if (m_rebuildQueued)
-                rebuild();
-        },
-        Qt::QueuedConnection);
+    m_deferred.request();
 }
 
 QString ParameterDock::boundProblem(const Row& r, double si) const {
@@ -260,7 +233,7 @@ void ParameterDock::addNumber(const QString& path, const QString& label,
         showError(tr("Refused: %1: \"%2\" is not a number").arg(label, text));
     });
     connect(r.spin, &QDoubleSpinBox::editingFinished, this, [this, path] {
-        const HandlerScope scope(m_handlerDepth);
+        const auto scope = m_deferred.scope();
         const auto it = m_rows.constFind(path);
         if (it == m_rows.constEnd())
             return; // a row of a panel being replaced
@@ -284,7 +257,7 @@ void ParameterDock::addNumber(const QString& path, const QString& label,
         commit(path, si);
     });
     connect(r.slider, &QSlider::sliderPressed, this, [this, path] {
-        const HandlerScope scope(m_handlerDepth);
+        const auto scope = m_deferred.scope();
         const auto it = m_rows.find(path);
         if (it == m_rows.end())
             return;
@@ -294,28 +267,28 @@ void ParameterDock::addNumber(const QString& path, const QString& label,
             row.sliderBase = 1.0;
     });
     connect(r.slider, &QSlider::sliderMoved, this, [this, path](int pos) {
-        const HandlerScope scope(m_handlerDepth);
+        const auto scope = m_deferred.scope();
         const auto it = m_rows.constFind(path);
         if (it == m_rows.constEnd())
             return;
-        m_project->preview({{path, sliderToValue(*it, pos)}});
+        m_project->preview({{path.toStdString(), sliderToValue(*it, pos)}});
     });
     connect(r.slider, &QSlider::sliderReleased, this, [this, path] {
-        const HandlerScope scope(m_handlerDepth);
+        const auto scope = m_deferred.scope();
         const auto it = m_rows.constFind(path);
         if (it == m_rows.constEnd())
             return;
         const Row& row = *it;
         const double v = sliderToValue(row, row.slider->value());
         QString error;
-        if (!m_project->commitPreview({{path, v}}, &error))
+        if (!m_project->commitPreview({{path.toStdString(), v}}, &error))
             showError(tr("Refused: %1").arg(error));
         else
             showError({});
     });
     if (r.balance)
         connect(r.balance, &QCheckBox::toggled, this, [this, path](bool on) {
-            const HandlerScope scope(m_handlerDepth);
+            const auto scope = m_deferred.scope();
             // "balance" where the design cannot solve it (a second one, one inside a series
             // chain) broke the design, and a saved file could not be opened again (found by the
             // monkey, seed 7): refused like any other edit that breaks a design that builds.
@@ -355,7 +328,7 @@ void ParameterDock::addText(const QString& label, const QString& value,
     e->setToolTip(value);
     m_texts.insert(label, e);
     connect(e, &QLineEdit::editingFinished, this, [this, e, apply, value] {
-        const HandlerScope scope(m_handlerDepth);
+        const auto scope = m_deferred.scope();
         if (e->text() == value || e->property("refusedText").toString() == e->text())
             return;
         if (apply(e->text())) {
@@ -382,7 +355,7 @@ void ParameterDock::addChoice(const QString& label, const QStringList& values,
     c->addItems(values);
     c->setCurrentText(current);
     connect(c, &QComboBox::currentTextChanged, this, [this, apply](const QString& v) {
-        const HandlerScope scope(m_handlerDepth);
+        const auto scope = m_deferred.scope();
         apply(v);
     });
     m_form->addRow(label + ":", c);
@@ -412,24 +385,18 @@ void ParameterDock::addElementRows(const ElementData& e, const QString& path, Co
         addChoice(QString::fromStdString(ch.label), values,
                   QString::fromStdString(e.choice(ch.key, ch.defaultValue)),
                   [this, path, key](const QString& v) {
+                      // `path` may name a series child: the choice is the child's own.
                       Design d = m_project->committedDesign();
-                      // Only top-level elements carry choices in the current catalogue.
-                      const bool added = path.startsWith("added");
-                      const int i = path.section('[', 1).section(']', 0, 0).toInt();
-                      auto& list = added ? d.added : d.original;
-                      list[static_cast<std::size_t>(i)].choices[key.toStdString()] = v.toStdString();
+                      elementAt(d, path.toStdString()).choices[key.toStdString()] = v.toStdString();
                       if (!tryEditDesign(d, tr("Set %1.%2").arg(path, key)))
                           refreshValues();
                   });
     }
     if (t->hasExpression) {
-        const bool added = path.startsWith("added");
-        const int i = path.section('[', 1).section(']', 0, 0).toInt();
         addText(tr("Energy U(q)"), QString::fromStdString(e.expression),
-                [this, added, i](const QString& v) {
+                [this, path](const QString& v) {
                     Design d = m_project->committedDesign();
-                    auto& list = added ? d.added : d.original;
-                    list[static_cast<std::size_t>(i)].expression = v.toStdString();
+                    elementAt(d, path.toStdString()).expression = v.toStdString();
                     return tryEditDesign(d, tr("Edit expression"));
                 });
         for (const auto& [name, value] : e.constants)
@@ -506,7 +473,7 @@ QString ParameterDock::structureKey() const {
 }
 
 void ParameterDock::rebuild() {
-    m_rebuildQueued = false;
+    m_deferred.clearQueued();
     m_structureKey = structureKey();
     m_rows.clear();
     m_texts.clear();

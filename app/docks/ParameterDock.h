@@ -2,6 +2,7 @@
 // The parameter panel: for the selected tree item, each parameter with its unit, a spin box and
 // a slider (logarithmic where the parameter spans decades), a tooltip, and "balance" where it is
 // allowed. Values are shown in engineering units and stored SI; a refused value shows why.
+#include "docks/DeferredUpdate.h"
 #include "docks/DesignTreeDock.h"
 #include "Units.h"
 #include "model/Catalogue.hpp"
@@ -47,9 +48,6 @@ private:
         bool log = false;
         double sliderBase = 0;
     };
-    /// Rebuilds now, or, when called from inside a handler of one of the panel's own widgets
-    /// (whose sender the rebuild would delete), once that handler has returned.
-    void requestRebuild();
     void rebuild();
     void refreshValues();
     /// Why a typed value (SI) cannot be right for the row, or empty.
@@ -82,8 +80,9 @@ private:
     QHash<QString, Row> m_rows;
     QHash<QString, QLineEdit*> m_texts;
     QString m_structureKey;
-    int m_handlerDepth = 0;      ///< > 0 while a handler of the panel's own widgets runs
-    bool m_rebuildQueued = false;
+    /// The rebuild, deferred while a handler of one of the panel's own widgets (whose sender the
+    /// rebuild would delete) runs.
+    DeferredUpdate m_deferred;
 };
 
 } // namespace isolab

@@ -6,6 +6,7 @@
 #include "FreeResponseView.h"
 #include "MainWindow.h"
 #include "PlotExport.h"
+#include "PotentialEditor.h"
 #include "Project.h"
 #include "ResultsPanel.h"
 #include "SweepView.h"
