@@ -140,6 +140,17 @@ void Project::editDesign(const Design& after, const QString& text) {
     m_undo->push(new EditDesignCommand(this, m_design, after, text));
 }
 
+bool Project::tryEditDesign(const Design& after, const QString& text, QString* why) {
+    QString reason;
+    if (!builds(after, &reason) && builds(m_design, nullptr)) {
+        if (why)
+            *why = DesignText::displayError(reason, after);
+        return false;
+    }
+    editDesign(after, text);
+    return true;
+}
+
 void Project::preview(const QList<ParamChange>& changes) {
     Design d = m_design;
     try {

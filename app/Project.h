@@ -51,6 +51,9 @@ public:
     bool setBalanced(const QString& path, bool balanced, QString* error = nullptr);
     /// Structural edit (add/remove/reorder/rename/enable): the whole design before → after.
     void editDesign(const Design& after, const QString& text);
+    /// The same edit, refused (false, the reason in *why) when it would break a design that
+    /// builds; an edit of a broken design is accepted so the user can repair it step by step.
+    bool tryEditDesign(const Design& after, const QString& text, QString* why = nullptr);
 
     // ---- live preview (no undo) ----------------------------------------------------------
     void preview(const QList<ParamChange>& changes);

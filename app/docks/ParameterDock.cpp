@@ -28,7 +28,6 @@
 
 namespace isolab {
 namespace {
-constexpr int kSliderSteps = 1000;
 
 units::DisplayUnit hz() { return {QStringLiteral("Hz"), 1.0}; }
 
@@ -38,9 +37,6 @@ QString coordinateName(Coordinate c) {
 QString orientationName(Orientation o) {
     return o == Orientation::Horizontal ? QStringLiteral("horizontal") : QStringLiteral("vertical");
 }
-// The largest magnitude a spin box takes (display units): beyond it a value is refused with the
-// reason instead of being clamped silently.
-constexpr double kMaxDisplay = 1e15;
 
 } // namespace
 
@@ -91,54 +87,13 @@ void ParameterDock::setSelection(const DesignSelection& s) {
     m_deferred.request();
 }
 
-QString ParameterDock::boundProblem(const Row& r, double si) const {
-    const double shown = si * r.unit.factor;
-    // "Span (added[0].span)": the label the user sees and the path the file and CLI use.
-    const QString name = QStringLiteral("%1 (%2)").arg(r.label, r.path);
-    const QString value = QString::number(shown, 'g', 6) +
-                          (r.unit.symbol.isEmpty() ? QString() : QStringLiteral(" ") + r.unit.symbol);
-    if (!std::isfinite(si))
-        return tr("%1 must be a finite number").arg(name);
-    if (std::abs(shown) > kMaxDisplay)
-        return tr("%1 = %2 is out of range (at most %3 in magnitude)")
-            .arg(name, value, QString::number(kMaxDisplay, 'g', 3));
-    switch (r.bound) {
-    case Bound::Positive:
-        if (!(si > 0))
-            return tr("%1 must be greater than 0, got %2").arg(name, value);
-        break;
-    case Bound::NonNegative:
-        if (!(si >= 0))
-            return tr("%1 must not be negative, got %2").arg(name, value);
-        break;
-    case Bound::AtLeastOne:
-        if (!(si >= 1))
-            return tr("%1 must be at least 1, got %2").arg(name, value);
-        break;
-    case Bound::Any:
-        break;
-    }
-    return {};
-}
-
 bool ParameterDock::tryEditDesign(const Design& after, const QString& text) {
-    auto builds = [](const Design& d, QString* why) {
-        try {
-            Model::build(d);
-            return true;
-        } catch (const DesignError& e) {
-            if (why)
-                *why = QString::fromStdString(e.what());
-            return false;
-        }
-    };
     QString why;
-    if (!builds(after, &why) && builds(m_project->committedDesign(), nullptr)) {
+    if (!m_project->tryEditDesign(after, text, &why)) {
         showError(tr("Refused: %1").arg(why));
         return false;
     }
     showError({});
-    m_project->editDesign(after, text);
     return true;
 }
 
@@ -147,24 +102,6 @@ QString ParameterDock::errorText() const { return m_error->isVisible() ? m_error
 void ParameterDock::showError(const QString& message) {
     m_error->setText(message);
     m_error->setVisible(!message.isEmpty());
-}
-
-double ParameterDock::sliderToValue(const Row& r, int pos) const {
-    const double t = (pos - kSliderSteps / 2) / double(kSliderSteps / 2); // −1 … 1
-    if (r.log)
-        return r.sliderBase * std::pow(10.0, t);
-    if (r.sliderBase == 0.0)
-        return t;
-    return r.sliderBase * (1.0 + t);
-}
-
-int ParameterDock::valueToSlider(const Row& r, double v) const {
-    double t = 0;
-    if (r.log && r.sliderBase > 0 && v > 0)
-        t = std::log10(v / r.sliderBase);
-    else if (!r.log)
-        t = r.sliderBase == 0.0 ? v : v / r.sliderBase - 1.0;
-    return static_cast<int>(std::lround((std::clamp(t, -1.0, 1.0) + 1.0) * kSliderSteps / 2));
 }
 
 void ParameterDock::commit(const QString& path, double si) {
@@ -182,7 +119,7 @@ bool ParameterDock::enter(const QString& path, double displayValue) {
     if (it == m_rows.end())
         return false;
     const double si = displayValue / it->unit.factor;
-    if (const QString why = boundProblem(*it, si); !why.isEmpty()) {
+    if (const QString why = it->boundProblem(si); !why.isEmpty()) {
         showError(tr("Refused: %1").arg(why));
         return false;
     }
@@ -194,7 +131,7 @@ bool ParameterDock::enter(const QString& path, double displayValue) {
 void ParameterDock::addNumber(const QString& path, const QString& label,
                               const units::DisplayUnit& unit, bool log, Bound bound,
                               const QString& tooltip, bool balanceAllowed, bool integer) {
-    Row r;
+    ParameterRow r;
     r.unit = unit;
     r.label = label;
     r.path = path;
@@ -216,7 +153,7 @@ void ParameterDock::addNumber(const QString& path, const QString& label,
     r.spin->setMinimumWidth(120);
     h->addWidget(r.spin, 2);
     r.slider = new QSlider(Qt::Horizontal, w);
-    r.slider->setRange(0, kSliderSteps);
+    r.slider->setRange(0, ParameterRow::kSliderSteps);
     r.slider->setToolTip(log ? tr("Drag: ×0.1 … ×10 (logarithmic)") : tr("Drag: 0 … ×2"));
     h->addWidget(r.slider, 1);
     if (balanceAllowed) {
@@ -237,11 +174,11 @@ void ParameterDock::addNumber(const QString& path, const QString& label,
         const auto it = m_rows.constFind(path);
         if (it == m_rows.constEnd())
             return; // a row of a panel being replaced
-        const Row& row = *it;
+        const ParameterRow& row = *it;
         if (row.balance && row.balance->isChecked())
             return;
         const double si = row.spin->value() / row.unit.factor;
-        if (const QString why = boundProblem(row, si); !why.isEmpty()) {
+        if (const QString why = row.boundProblem(si); !why.isEmpty()) {
             showError(tr("Refused: %1").arg(why));
             refreshValues();
             return;
@@ -261,7 +198,7 @@ void ParameterDock::addNumber(const QString& path, const QString& label,
         const auto it = m_rows.find(path);
         if (it == m_rows.end())
             return;
-        Row& row = *it;
+        ParameterRow& row = *it;
         row.sliderBase = row.spin->value() / row.unit.factor;
         if (row.log && !(row.sliderBase > 0))
             row.sliderBase = 1.0;
@@ -271,15 +208,15 @@ void ParameterDock::addNumber(const QString& path, const QString& label,
         const auto it = m_rows.constFind(path);
         if (it == m_rows.constEnd())
             return;
-        m_project->preview({{path.toStdString(), sliderToValue(*it, pos)}});
+        m_project->preview({{path.toStdString(), it->sliderToValue(pos)}});
     });
     connect(r.slider, &QSlider::sliderReleased, this, [this, path] {
         const auto scope = m_deferred.scope();
         const auto it = m_rows.constFind(path);
         if (it == m_rows.constEnd())
             return;
-        const Row& row = *it;
-        const double v = sliderToValue(row, row.slider->value());
+        const ParameterRow& row = *it;
+        const double v = row.sliderToValue(row.slider->value());
         QString error;
         if (!m_project->commitPreview({{path.toStdString(), v}}, &error))
             showError(tr("Refused: %1").arg(error));
@@ -633,7 +570,7 @@ void ParameterDock::refreshValues() {
         }
     }
     for (auto it = m_rows.begin(); it != m_rows.end(); ++it) {
-        Row& r = it.value();
+        ParameterRow& r = it.value();
         const std::string p = it.key().toStdString();
         bool balanced = false;
         double v = std::numeric_limits<double>::quiet_NaN();
@@ -660,7 +597,7 @@ void ParameterDock::refreshValues() {
             r.sliderBase = std::isfinite(v) ? v : 0.0;
             if (r.log && !(r.sliderBase > 0))
                 r.sliderBase = 1.0;
-            r.slider->setValue(valueToSlider(r, v));
+            r.slider->setValue(r.valueToSlider(v));
         }
     }
 }

@@ -4,6 +4,7 @@
 // allowed. Values are shown in engineering units and stored SI; a refused value shows why.
 #include "docks/DeferredUpdate.h"
 #include "docks/DesignTreeDock.h"
+#include "docks/ParameterRow.h"
 #include "Units.h"
 #include "model/Catalogue.hpp"
 
@@ -37,21 +38,8 @@ public:
     QLineEdit* textField(const QString& label) const { return m_texts.value(label); }
 
 private:
-    struct Row {
-        QDoubleSpinBox* spin = nullptr;
-        QSlider* slider = nullptr;
-        QCheckBox* balance = nullptr;
-        units::DisplayUnit unit;
-        QString label;
-        QString path;
-        Bound bound = Bound::Any;
-        bool log = false;
-        double sliderBase = 0;
-    };
     void rebuild();
     void refreshValues();
-    /// Why a typed value (SI) cannot be right for the row, or empty.
-    QString boundProblem(const Row& r, double si) const;
     /// A structural edit from the panel: refused (with the reason shown) when it would break a
     /// design that builds. Returns whether it was committed.
     bool tryEditDesign(const Design& after, const QString& text);
@@ -67,8 +55,6 @@ private:
     void addElementRows(const ElementData& e, const QString& path, Coordinate c);
     void commit(const QString& path, double si);
     void showError(const QString& message);
-    double sliderToValue(const Row& r, int pos) const;
-    int valueToSlider(const Row& r, double v) const;
 
     Project* m_project;
     DesignSelection m_selection;
@@ -77,7 +63,7 @@ private:
     QFormLayout* m_form = nullptr;
     QLabel* m_title = nullptr;
     QLabel* m_error = nullptr;
-    QHash<QString, Row> m_rows;
+    QHash<QString, ParameterRow> m_rows;
     QHash<QString, QLineEdit*> m_texts;
     QString m_structureKey;
     /// The rebuild, deferred while a handler of one of the panel's own widgets (whose sender the
