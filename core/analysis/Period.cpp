@@ -84,7 +84,11 @@ PeriodOutcome periodBetween(const Model& model, double qOp, double amplitude, do
     const double h = 0.5 * (qp - qm);
     const Jet6 jp = model.jet(Group::Total, qp);
     const Jet6 jm = model.jet(Group::Total, qm);
-    bool bad = false;
+    // Where E − U ≤ 0 inside (q−, q+) the motion does not span them: there is no period. Stop
+    // the quadrature at the first such point — an integrand that is 0 on a patch made it refine
+    // to its deepest level on every amplitude (a series chain with attracting magnets held the
+    // GUI thread for minutes).
+    struct NotAWell {};
     // Right half (q from c to q+) and left half (q− to c), each σ ∈ [0, π/2].
     auto half = [&](const Jet6& jt, double qt, double dir) {
         auto f = [&](double s) {
@@ -92,10 +96,8 @@ PeriodOutcome periodBetween(const Model& model, double qOp, double amplitude, do
             const double delta = 2 * h * sh * sh;
             const double p = delta > 0 ? slope(model, jt, qt, dir, E, delta)
                                        : -dir * jt.c[1]; // the limit |F(qt)|
-            if (!(p > 0)) {
-                bad = true;
-                return 0.0;
-            }
+            if (!(p > 0))
+                throw NotAWell{};
             const double a = model.inertia(qt + dir * delta);
             return std::sqrt(h * a / p) * std::cos(0.5 * s);
         };
@@ -103,9 +105,14 @@ PeriodOutcome periodBetween(const Model& model, double qOp, double amplitude, do
         return boost::math::quadrature::gauss_kronrod<double, 31>::integrate(
             f, 0.0, 0.5 * std::numbers::pi, 15, relTol, &err);
     };
-    const double right = half(jp, qp, -1.0);
-    const double left = half(jm, qm, +1.0);
-    if (bad || !std::isfinite(right + left))
+    double right = 0, left = 0;
+    try {
+        right = half(jp, qp, -1.0);
+        left = half(jm, qm, +1.0);
+    } catch (const NotAWell&) {
+        return out;
+    }
+    if (!std::isfinite(right + left))
         return out;
     out.period = 2 * (right + left);
     out.escapes = false;
