@@ -2,7 +2,7 @@
 // The document: owns the core design, its file name, dirty state and the one undo stack. Every
 // edit goes through the stack (generic commands); a drag previews without the stack and pushes
 // exactly one command on release. Everything else observes designChanged().
-#include "PotentialEditor.h" // ParamChange
+#include "model/ParamChange.hpp"
 #include "model/Design.hpp"
 
 #include <QJsonObject>
@@ -51,6 +51,9 @@ public:
     bool setBalanced(const QString& path, bool balanced, QString* error = nullptr);
     /// Structural edit (add/remove/reorder/rename/enable): the whole design before → after.
     void editDesign(const Design& after, const QString& text);
+    /// The same edit, refused (false, the reason in *why) when it would break a design that
+    /// builds; an edit of a broken design is accepted so the user can repair it step by step.
+    bool tryEditDesign(const Design& after, const QString& text, QString* why = nullptr);
 
     // ---- live preview (no undo) ----------------------------------------------------------
     void preview(const QList<ParamChange>& changes);

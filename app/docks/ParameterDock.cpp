@@ -5,6 +5,7 @@
 #include "ValueSpinBox.h"
 #include "docks/ForceTableDialog.h"
 #include "model/Catalogue.hpp"
+#include "model/ElementPath.hpp"
 #include "model/Model.hpp"
 #include "model/ParamPath.hpp"
 
@@ -26,29 +27,10 @@
 #include <limits>
 
 namespace isolab {
-namespace {
-constexpr int kSliderSteps = 1000;
-
-// The largest magnitude a spin box takes (display units): beyond it a value is refused with the
-// reason instead of being clamped silently.
-constexpr double kMaxDisplay = 1e15;
-
-// Counts the panel's own handlers on the stack: a rebuild asked for meanwhile is deferred, so a
-// widget is never deleted under the signal it is emitting.
-class HandlerScope {
-public:
-    explicit HandlerScope(int& depth) : m_depth(depth) { ++m_depth; }
-    ~HandlerScope() { --m_depth; }
-    HandlerScope(const HandlerScope&) = delete;
-    HandlerScope& operator=(const HandlerScope&) = delete;
-
-private:
-    int& m_depth;
-};
-} // namespace
 
 ParameterDock::ParameterDock(Project* project, QWidget* parent)
-    : QDockWidget(tr("Parameters"), parent), m_project(project) {
+    : QDockWidget(tr("Parameters"), parent), m_project(project),
+      m_deferred(this, [this] { rebuild(); }) {
     setObjectName("ParameterDock");
     auto* outer = new QWidget(this);
     auto* lay = new QVBoxLayout(outer);
@@ -76,7 +58,7 @@ ParameterDock::ParameterDock(Project* project, QWidget* parent)
         if (m_project->isPreviewing() || structureKey() == m_structureKey)
             refreshValues();
         else
-            requestRebuild();
+            m_deferred.request();
     });
     rebuild();
 }
@@ -90,74 +72,16 @@ void ParameterDock::setSelection(const DesignSelection& s) {
     }
     m_selection = s;
     m_error->setVisible(false);
-    requestRebuild();
-}
-
-void ParameterDock::requestRebuild() {
-    if (m_handlerDepth == 0) {
-        rebuild();
-        return;
-    }
-    if (m_rebuildQueued)
-        return;
-    m_rebuildQueued = true;
-    QMetaObject::invokeMethod(
-        this,
-        [this] {
-            if (m_rebuildQueued)
-                rebuild();
-        },
-        Qt::QueuedConnection);
-}
-
-QString ParameterDock::boundProblem(const Row& r, double si) const {
-    const double shown = si * r.unit.factor;
-    // "Span (added[0].span)": the label the user sees and the path the file and CLI use.
-    const QString name = QStringLiteral("%1 (%2)").arg(r.label, r.path);
-    const QString value = QString::number(shown, 'g', 6) +
-                          (r.unit.symbol.isEmpty() ? QString() : QStringLiteral(" ") + r.unit.symbol);
-    if (!std::isfinite(si))
-        return tr("%1 must be a finite number").arg(name);
-    if (std::abs(shown) > kMaxDisplay)
-        return tr("%1 = %2 is out of range (at most %3 in magnitude)")
-            .arg(name, value, QString::number(kMaxDisplay, 'g', 3));
-    switch (r.bound) {
-    case Bound::Positive:
-        if (!(si > 0))
-            return tr("%1 must be greater than 0, got %2").arg(name, value);
-        break;
-    case Bound::NonNegative:
-        if (!(si >= 0))
-            return tr("%1 must not be negative, got %2").arg(name, value);
-        break;
-    case Bound::AtLeastOne:
-        if (!(si >= 1))
-            return tr("%1 must be at least 1, got %2").arg(name, value);
-        break;
-    case Bound::Any:
-        break;
-    }
-    return {};
+    m_deferred.request();
 }
 
 bool ParameterDock::tryEditDesign(const Design& after, const QString& text) {
-    auto builds = [](const Design& d, QString* why) {
-        try {
-            Model::build(d);
-            return true;
-        } catch (const DesignError& e) {
-            if (why)
-                *why = QString::fromStdString(e.what());
-            return false;
-        }
-    };
     QString why;
-    if (!builds(after, &why) && builds(m_project->committedDesign(), nullptr)) {
+    if (!m_project->tryEditDesign(after, text, &why)) {
         showError(tr("Refused: %1").arg(why));
         return false;
     }
     showError({});
-    m_project->editDesign(after, text);
     return true;
 }
 
@@ -166,24 +90,6 @@ QString ParameterDock::errorText() const { return m_error->isVisible() ? m_error
 void ParameterDock::showError(const QString& message) {
     m_error->setText(message);
     m_error->setVisible(!message.isEmpty());
-}
-
-double ParameterDock::sliderToValue(const Row& r, int pos) const {
-    const double t = (pos - kSliderSteps / 2) / double(kSliderSteps / 2); // −1 … 1
-    if (r.log)
-        return r.sliderBase * std::pow(10.0, t);
-    if (r.sliderBase == 0.0)
-        return t;
-    return r.sliderBase * (1.0 + t);
-}
-
-int ParameterDock::valueToSlider(const Row& r, double v) const {
-    double t = 0;
-    if (r.log && r.sliderBase > 0 && v > 0)
-        t = std::log10(v / r.sliderBase);
-    else if (!r.log)
-        t = r.sliderBase == 0.0 ? v : v / r.sliderBase - 1.0;
-    return static_cast<int>(std::lround((std::clamp(t, -1.0, 1.0) + 1.0) * kSliderSteps / 2));
 }
 
 void ParameterDock::commit(const QString& path, double si) {
@@ -201,7 +107,7 @@ bool ParameterDock::enter(const QString& path, double displayValue) {
     if (it == m_rows.end())
         return false;
     const double si = displayValue / it->unit.factor;
-    if (const QString why = boundProblem(*it, si); !why.isEmpty()) {
+    if (const QString why = it->boundProblem(si); !why.isEmpty()) {
         showError(tr("Refused: %1").arg(why));
         return false;
     }
@@ -213,7 +119,7 @@ bool ParameterDock::enter(const QString& path, double displayValue) {
 void ParameterDock::addNumber(const QString& path, const QString& label,
                               const units::DisplayUnit& unit, bool log, Bound bound,
                               const QString& tooltip, bool balanceAllowed, bool integer) {
-    Row r;
+    ParameterRow r;
     r.unit = unit;
     r.label = label;
     r.path = path;
@@ -235,7 +141,7 @@ void ParameterDock::addNumber(const QString& path, const QString& label,
     r.spin->setMinimumWidth(120);
     h->addWidget(r.spin, 2);
     r.slider = new QSlider(Qt::Horizontal, w);
-    r.slider->setRange(0, kSliderSteps);
+    r.slider->setRange(0, ParameterRow::kSliderSteps);
     r.slider->setToolTip(log ? tr("Drag: ×0.1 … ×10 (logarithmic)") : tr("Drag: 0 … ×2"));
     h->addWidget(r.slider, 1);
     if (balanceAllowed) {
@@ -252,15 +158,15 @@ void ParameterDock::addNumber(const QString& path, const QString& label,
         showError(tr("Refused: %1: \"%2\" is not a number").arg(label, text));
     });
     connect(r.spin, &QDoubleSpinBox::editingFinished, this, [this, path] {
-        const HandlerScope scope(m_handlerDepth);
+        const auto scope = m_deferred.scope();
         const auto it = m_rows.constFind(path);
         if (it == m_rows.constEnd())
             return; // a row of a panel being replaced
-        const Row& row = *it;
+        const ParameterRow& row = *it;
         if (row.balance && row.balance->isChecked())
             return;
         const double si = row.spin->value() / row.unit.factor;
-        if (const QString why = boundProblem(row, si); !why.isEmpty()) {
+        if (const QString why = row.boundProblem(si); !why.isEmpty()) {
             showError(tr("Refused: %1").arg(why));
             refreshValues();
             return;
@@ -276,38 +182,38 @@ void ParameterDock::addNumber(const QString& path, const QString& label,
         commit(path, si);
     });
     connect(r.slider, &QSlider::sliderPressed, this, [this, path] {
-        const HandlerScope scope(m_handlerDepth);
+        const auto scope = m_deferred.scope();
         const auto it = m_rows.find(path);
         if (it == m_rows.end())
             return;
-        Row& row = *it;
+        ParameterRow& row = *it;
         row.sliderBase = row.spin->value() / row.unit.factor;
         if (row.log && !(row.sliderBase > 0))
             row.sliderBase = 1.0;
     });
     connect(r.slider, &QSlider::sliderMoved, this, [this, path](int pos) {
-        const HandlerScope scope(m_handlerDepth);
+        const auto scope = m_deferred.scope();
         const auto it = m_rows.constFind(path);
         if (it == m_rows.constEnd())
             return;
-        m_project->preview({{path, sliderToValue(*it, pos)}});
+        m_project->preview({{path.toStdString(), it->sliderToValue(pos)}});
     });
     connect(r.slider, &QSlider::sliderReleased, this, [this, path] {
-        const HandlerScope scope(m_handlerDepth);
+        const auto scope = m_deferred.scope();
         const auto it = m_rows.constFind(path);
         if (it == m_rows.constEnd())
             return;
-        const Row& row = *it;
-        const double v = sliderToValue(row, row.slider->value());
+        const ParameterRow& row = *it;
+        const double v = row.sliderToValue(row.slider->value());
         QString error;
-        if (!m_project->commitPreview({{path, v}}, &error))
+        if (!m_project->commitPreview({{path.toStdString(), v}}, &error))
             showError(tr("Refused: %1").arg(error));
         else
             showError({});
     });
     if (r.balance)
         connect(r.balance, &QCheckBox::toggled, this, [this, path](bool on) {
-            const HandlerScope scope(m_handlerDepth);
+            const auto scope = m_deferred.scope();
             // "balance" where the design cannot solve it (a second one, one inside a series
             // chain) broke the design, and a saved file could not be opened again (found by the
             // monkey, seed 7): refused like any other edit that breaks a design that builds.
@@ -347,7 +253,7 @@ void ParameterDock::addText(const QString& label, const QString& value,
     e->setToolTip(value);
     m_texts.insert(label, e);
     connect(e, &QLineEdit::editingFinished, this, [this, e, apply, value] {
-        const HandlerScope scope(m_handlerDepth);
+        const auto scope = m_deferred.scope();
         if (e->text() == value || e->property("refusedText").toString() == e->text())
             return;
         if (apply(e->text())) {
@@ -374,7 +280,7 @@ void ParameterDock::addChoice(const QString& label, const QStringList& values,
     c->addItems(values);
     c->setCurrentText(current);
     connect(c, &QComboBox::currentTextChanged, this, [this, apply](const QString& v) {
-        const HandlerScope scope(m_handlerDepth);
+        const auto scope = m_deferred.scope();
         apply(v);
     });
     m_form->addRow(label + ":", c);
@@ -404,24 +310,18 @@ void ParameterDock::addElementRows(const ElementData& e, const QString& path, Co
         addChoice(QString::fromStdString(ch.label), values,
                   QString::fromStdString(e.choice(ch.key, ch.defaultValue)),
                   [this, path, key](const QString& v) {
+                      // `path` may name a series child: the choice is the child's own.
                       Design d = m_project->committedDesign();
-                      // Only top-level elements carry choices in the current catalogue.
-                      const bool added = path.startsWith("added");
-                      const int i = path.section('[', 1).section(']', 0, 0).toInt();
-                      auto& list = added ? d.added : d.original;
-                      list[static_cast<std::size_t>(i)].choices[key.toStdString()] = v.toStdString();
+                      elementAt(d, path.toStdString()).choices[key.toStdString()] = v.toStdString();
                       if (!tryEditDesign(d, tr("Set %1.%2").arg(path, key)))
                           refreshValues();
                   });
     }
     if (t->hasExpression) {
-        const bool added = path.startsWith("added");
-        const int i = path.section('[', 1).section(']', 0, 0).toInt();
         addText(tr("Energy U(q)"), QString::fromStdString(e.expression),
-                [this, added, i](const QString& v) {
+                [this, path](const QString& v) {
                     Design d = m_project->committedDesign();
-                    auto& list = added ? d.added : d.original;
-                    list[static_cast<std::size_t>(i)].expression = v.toStdString();
+                    elementAt(d, path.toStdString()).expression = v.toStdString();
                     return tryEditDesign(d, tr("Edit expression"));
                 });
         for (const auto& [name, value] : e.constants)
@@ -498,7 +398,7 @@ QString ParameterDock::structureKey() const {
 }
 
 void ParameterDock::rebuild() {
-    m_rebuildQueued = false;
+    m_deferred.clearQueued();
     m_structureKey = structureKey();
     m_rows.clear();
     m_texts.clear();
@@ -608,7 +508,7 @@ void ParameterDock::refreshValues() {
         }
     }
     for (auto it = m_rows.begin(); it != m_rows.end(); ++it) {
-        Row& r = it.value();
+        ParameterRow& r = it.value();
         const std::string p = it.key().toStdString();
         bool balanced = false;
         double v = std::numeric_limits<double>::quiet_NaN();
@@ -635,7 +535,7 @@ void ParameterDock::refreshValues() {
             r.sliderBase = std::isfinite(v) ? v : 0.0;
             if (r.log && !(r.sliderBase > 0))
                 r.sliderBase = 1.0;
-            r.slider->setValue(valueToSlider(r, v));
+            r.slider->setValue(r.valueToSlider(v));
         }
     }
 }
