@@ -2,105 +2,54 @@
 
 #include "model/Catalogue.hpp"
 #include "model/DesignFields.hpp"
+#include "model/ElementPath.hpp"
 
-#include <charconv>
 #include <cmath>
 
 namespace isolab {
 namespace {
 
-// A parsed path: a chain of "name" or "name[index]" segments.
-struct Segment {
-    std::string name;
-    int index = -1;
+// The element a parameter path starts with and what follows it ("stiffness", "center",
+// "constants.k"); errors name the whole path.
+struct Located {
+    ElementData* element = nullptr;
+    std::string rest;
 };
-
-std::vector<Segment> parse(const std::string& path) {
-    std::vector<Segment> out;
-    std::size_t i = 0;
-    while (i < path.size()) {
-        Segment s;
-        std::size_t j = i;
-        while (j < path.size() && path[j] != '.' && path[j] != '[')
-            ++j;
-        s.name = path.substr(i, j - i);
-        if (s.name.empty())
-            throw DesignError(path, "not a parameter path");
-        if (j < path.size() && path[j] == '[') {
-            const std::size_t close = path.find(']', j);
-            if (close == std::string::npos)
-                throw DesignError(path, "unbalanced '[' in parameter path");
-            int v = -1;
-            auto r = std::from_chars(path.data() + j + 1, path.data() + close, v);
-            if (r.ec != std::errc() || r.ptr != path.data() + close || v < 0)
-                throw DesignError(path, "bad index in parameter path");
-            s.index = v;
-            j = close + 1;
-        }
-        out.push_back(s);
-        if (j < path.size()) {
-            if (path[j] != '.')
-                throw DesignError(path, "not a parameter path");
-            ++j;
-        }
-        i = j;
+Located elementOf(Design& d, const std::string& path) {
+    if (path.empty())
+        throw DesignError(path, "empty parameter path");
+    const auto parts = splitElementPath(path);
+    if (!parts)
+        throw DesignError(path, "not a numeric parameter of the design");
+    try {
+        return {&elementAt(d, parts->element.path()), parts->rest};
+    } catch (const DesignError& e) {
+        throw DesignError(path, e.message());
     }
-    return out;
-}
-
-ElementData* elementAt(Design& d, const std::vector<Segment>& segs, std::size_t& pos,
-                       const std::string& path) {
-    const Segment& s = segs[pos];
-    std::vector<ElementData>* list = nullptr;
-    if (s.name == "original")
-        list = &d.original;
-    else if (s.name == "added")
-        list = &d.added;
-    else
-        return nullptr;
-    if (s.index < 0 || s.index >= static_cast<int>(list->size()))
-        throw DesignError(path, "no element " + s.name + "[" + std::to_string(s.index) + "]");
-    ElementData* e = &(*list)[static_cast<std::size_t>(s.index)];
-    ++pos;
-    while (pos < segs.size() && segs[pos].name == "elements") {
-        const int k = segs[pos].index;
-        if (k < 0 || k >= static_cast<int>(e->children.size()))
-            throw DesignError(path, "no such series element");
-        e = &e->children[static_cast<std::size_t>(k)];
-        ++pos;
-    }
-    return e;
 }
 
 double* locate(Design& d, const std::string& path, ElementData** owner, std::string* key) {
-    const auto segs = parse(path);
-    if (segs.empty())
-        throw DesignError(path, "empty parameter path");
-    std::size_t pos = 0;
-    if (ElementData* e = elementAt(d, segs, pos, path)) {
-        if (pos + 1 == segs.size() && segs[pos].index < 0) {
-            const std::string& k = segs[pos].name;
-            if (k == "center")
-                return &e->center;
-            const ElementType* t = findElementType(e->type);
-            if (!t || !t->param(k))
-                throw DesignError(path, "element type \"" + e->type + "\" has no parameter \"" +
-                                            k + "\"");
-            if (owner)
-                *owner = e;
-            if (key)
-                *key = k;
-            return &e->numbers[k]; // created for optional parameters
-        }
-        if (pos + 2 == segs.size() && segs[pos].name == "constants") {
-            auto it = e->constants.find(segs[pos + 1].name);
-            if (it == e->constants.end())
-                throw DesignError(path, "no constant \"" + segs[pos + 1].name + "\"");
-            return &it->second;
-        }
-        throw DesignError(path, "not a numeric parameter");
+    const Located at = elementOf(d, path);
+    ElementData* e = at.element;
+    const std::string& k = at.rest;
+    if (k == "center")
+        return &e->center;
+    if (k.rfind("constants.", 0) == 0) {
+        auto it = e->constants.find(k.substr(10));
+        if (it == e->constants.end())
+            throw DesignError(path, "no constant \"" + k.substr(10) + "\"");
+        return &it->second;
     }
-    throw DesignError(path, "not a numeric parameter of the design");
+    if (k.empty() || k.find_first_of(".[") != std::string::npos)
+        throw DesignError(path, "not a numeric parameter");
+    const ElementType* t = findElementType(e->type);
+    if (!t || !t->param(k))
+        throw DesignError(path, "element type \"" + e->type + "\" has no parameter \"" + k + "\"");
+    if (owner)
+        *owner = e;
+    if (key)
+        *key = k;
+    return &e->numbers[k]; // created for optional parameters
 }
 
 // A numeric design-level field ("payload.mass"), or nullptr (an element path, or nothing).
@@ -127,11 +76,8 @@ double getParameter(const Design& d, const std::string& path) {
     if (owner->balance.count(key))
         throw DesignError(path, "is \"balance\": its value is solved when the design is built");
     // `copy` gained the key if it was missing: then the table default is the value.
-    const auto segs = parse(path);
-    std::size_t pos = 0;
     Design probe = d;
-    const ElementData* original = elementAt(probe, segs, pos, path);
-    if (original && !original->numbers.count(key))
+    if (!elementOf(probe, path).element->numbers.count(key))
         return findElementType(owner->type)->param(key)->defaultValue;
     return *v;
 }
@@ -211,17 +157,18 @@ ParameterDescription describeParameter(const Design& d, const std::string& path)
     ElementData* owner = nullptr;
     std::string key;
     locate(copy, path, &owner, &key); // validates the path
-    const auto segs = parse(path);
     auto nameOf = [](const ElementData& x) {
         const ElementType* xt = findElementType(x.type);
         return !x.name.empty() ? x.name : xt ? xt->label : x.type;
     };
-    const auto& list = segs[0].name == "original" ? copy.original : copy.added;
-    const ElementData* e = &list[static_cast<std::size_t>(segs[0].index)];
+    // "series › linear spring": the element and, for a series child, its parents.
+    const auto parts = splitElementPath(path);
+    ElementAddress a{parts->element.added, parts->element.index, {}};
+    const ElementData* e = findElement(copy, a);
     out.element = nameOf(*e);
-    std::size_t pos = 1;
-    for (; pos < segs.size() && segs[pos].name == "elements"; ++pos) { // series children
-        e = &e->children[static_cast<std::size_t>(segs[pos].index)];
+    for (std::size_t k : parts->element.children) {
+        a = a.child(k);
+        e = findElement(copy, a);
         out.element += " › " + nameOf(*e);
     }
     const ElementType* t = findElementType(e->type);
@@ -231,12 +178,12 @@ ParameterDescription describeParameter(const Design& d, const std::string& path)
         out.quantity = spec->quantity;
         if (spec->quantity == Quantity::Coefficient)
             out.unit = spec->unit;
-    } else if (segs[pos].name == "center") {
+    } else if (parts->rest == "center") {
         out.label = "Centre";
         out.quantity = Quantity::Length;
         out.inQUnits = true;
     } else {
-        out.label = "Constant " + segs.back().name;
+        out.label = "Constant " + parts->rest.substr(10); // "constants.k"
     }
     return out;
 }
