@@ -168,7 +168,7 @@ void ExpensiveRunner::start() {
             o.direction = SweepDirection::Both;
             out.frf = timeFrf(model, statics, o, progress);
         } catch (const std::exception& e) {
-            out.frf.status = "invalid";
+            out.frf.status = Status::Invalid;
             out.frf.reason = e.what();
             out.frf.hasUp = false;
         }
@@ -239,7 +239,8 @@ void ExpensiveRunner::runSweep(const QString& path, double from, double to, int 
             } catch (const std::exception& e) {
                 SweepResult r;
                 r.param = p;
-                r.status = e.what();
+                r.status = Status::Invalid;
+                r.reason = e.what();
                 return r;
             }
         },
@@ -254,7 +255,8 @@ void ExpensiveRunner::runLoadSensitivity(double m1, double m2, int steps) {
                 return loadSensitivity(d, m1, m2, steps, progress);
             } catch (const std::exception& e) {
                 LoadSensitivity r;
-                r.status = e.what();
+                r.status = Status::Invalid;
+                r.reason = e.what();
                 return r;
             }
         },

@@ -308,7 +308,7 @@ void ComfortView::setTime(const std::optional<ComfortTime>& t, const QString& no
         m_time->setText(note.toHtmlEscaped());
         return;
     }
-    if (t->status != "ok" && t->status != "escaped") { // cancelled, unstable, invalid
+    if (t->status != Status::Ok && t->status != Status::Escaped) { // cancelled, unstable, invalid
         m_time->setText(tr("Time domain: %1").arg(QString::fromStdString(t->reason)).toHtmlEscaped());
         return;
     }

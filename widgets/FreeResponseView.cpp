@@ -99,8 +99,8 @@ void FreeResponseView::setData(const std::optional<FreeResponse>& original, doub
     auto describe = [](const QString& name, const std::optional<FreeResponse>& r) {
         if (!r)
             return QString();
-        if (r->status != "ok")
-            return QStringLiteral("%1: %2").arg(name, QString::fromStdString(r->reason.empty() ? r->status : r->reason));
+        if (r->status != Status::Ok)
+            return QStringLiteral("%1: %2").arg(name, QString::fromStdString(r->reason.empty() ? statusSentence(r->status) : r->reason));
         QString s = name + QStringLiteral(": ");
         s += r->periodS ? tr("T = %1 s (%2 Hz)").arg(*r->periodS, 0, 'g', 4).arg(1.0 / *r->periodS, 0, 'g', 4)
                         : tr("no period");

@@ -382,10 +382,10 @@ void SweepView::setSweep(const SweepResult& r) {
     m_plot->yAxis->setLabel(tr("fn (Hz)"));
     markCurrent();
     m_autoRange->reset(); // a new study: fit it
-    if (r.status == "ok")
+    if (r.status == Status::Ok)
         m_status->setText(tr("%1 values, %2 stable").arg(r.points.size()).arg(stable));
     else
-        m_status->setText(QString::fromStdString(r.status));
+        m_status->setText(QString::fromStdString(r.reason.empty() ? statusSentence(r.status) : r.reason));
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
@@ -422,10 +422,10 @@ void SweepView::setLoad(const LoadSensitivity& r) {
     m_plotted = QStringLiteral("payload.mass");
     markCurrent();
     m_autoRange->reset();
-    if (r.status == "ok")
+    if (r.status == Status::Ok)
         m_status->setText(tr("%1 masses; missing points are unstable").arg(r.points.size()));
     else
-        m_status->setText(QString::fromStdString(r.status));
+        m_status->setText(QString::fromStdString(r.reason.empty() ? statusSentence(r.status) : r.reason));
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 

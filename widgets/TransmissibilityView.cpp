@@ -395,12 +395,12 @@ void TransmissibilityView::redraw() {
         int bad = 0;
         for (const FrfBranch* b : {&m_timeData->up, &m_timeData->down})
             bad += static_cast<int>(std::count(b->converged.begin(), b->converged.end(), false));
-        if (m_timeData->status != "ok")
+        if (m_timeData->status != Status::Ok)
             status << tr("time domain: %1").arg(QString::fromStdString(
-                          m_timeData->reason.empty() ? m_timeData->status : m_timeData->reason));
+                          m_timeData->reason.empty() ? statusSentence(m_timeData->status) : m_timeData->reason));
         if (bad > 0)
             status << tr("%1 points not converged").arg(bad);
-        if (!up && !down && m_timeData->status == "ok")
+        if (!up && !down && m_timeData->status == Status::Ok)
             status << tr("no jump in range");
     } else if (!m_timeMessage.isEmpty()) {
         status << m_timeMessage;

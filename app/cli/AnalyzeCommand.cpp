@@ -18,24 +18,27 @@ QJsonObject curveJson(const Curve& c) {
 /// fn for reading: three decimals (1.000 Hz), "—" when not finite.
 QString hz(double f) { return std::isfinite(f) ? QString::number(f, 'f', 3) : QStringLiteral("—"); }
 
-QString statusOf(const StaticResult& s) {
+Status statusOf(const StaticResult& s) {
     if (s.operatingPoint)
-        return "ok";
+        return Status::Ok;
     for (const auto& e : s.equilibria)
         if (e.interval)
-            return "indifferent"; // F = 0 over an interval: infinite period
-    return "unstable";
+            return Status::Indifferent; // F = 0 over an interval: infinite period
+    return Status::Unstable;
 }
 
 } // namespace
 
-int runAnalyze(const QStringList& args, Io& io) {
-    const Options opt("analyze", args,
-                      {{"--json", "", "print the results as JSON (keys explained in the manual)"},
+QList<OptionSpec> analyzeOptions() {
+    return {{"--json", "", "print the results as JSON (keys explained in the manual)"},
                        {"--curves", "", "include U, F, K of original/added/total on the range"},
                        {"--amplitudes", "A1,A2,...",
                         "amplitudes (q units) for fn vs amplitude; default: a grid up to the "
-                        "escape amplitude"}});
+                        "escape amplitude"}};
+}
+
+int runAnalyze(const QStringList& args, Io& io) {
+    const Options opt("analyze", args, analyzeOptions());
     const ProjectDocument doc = loadProject(opt.file(), io);
     const Model model = Model::build(doc.design);
     const Curves curves = computeCurves(model);
@@ -51,7 +54,7 @@ int runAnalyze(const QStringList& args, Io& io) {
             amps = defaultAmplitudes(model, st);
         fva = fnVsAmplitude(model, st, amps);
     }
-    const QString status = statusOf(st);
+    const QString status = statusString(statusOf(st));
     const QString reason = QString::fromStdString(st.operatingPointReason);
 
     if (opt.has("--json")) {

@@ -13,28 +13,49 @@ namespace isolab::cli {
 
 const QList<Command>& commands() {
     static const QList<Command> table = {
-        {"analyze", "FILE [--json] [--curves] [--amplitudes a1,a2,...]",
+        {"analyze", "FILE", analyzeOptions,
          "statics, stability, natural frequency, fn vs amplitude", runAnalyze},
-        {"frf", "FILE [--method linear|time|hb] [--direction up|down|both] "
-                "[--frequencies f1,...] [--json | --csv OUT]",
-         "base-excitation transmissibility", runFrf},
-        {"free", "FILE [--initial Q0] [--duration S] [--json | --csv OUT]",
-         "free response from an initial displacement", runFree},
-        {"sweep", "FILE --param PATH --from X --to Y --steps N [--frf] [--json | --csv OUT]",
-         "fn, stability (and peak T) against one parameter", runSweep},
-        {"solve", "FILE --param PATH --target-fn F [--bracket X,Y] [--json]",
+        {"frf", "FILE", frfOptions, "base-excitation transmissibility", runFrf},
+        {"free", "FILE", freeOptions, "free response from an initial displacement", runFree},
+        {"sweep", "FILE", sweepOptions, "fn, stability (and peak T) against one parameter",
+         runSweep},
+        {"solve", "FILE", solveOptions,
          "the parameter value that gives a target natural frequency", runSolve},
-        {"load-sensitivity", "FILE --from M1 --to M2 --steps N [--json | --csv OUT]",
+        {"load-sensitivity", "FILE", loadSensitivityOptions,
          "fn against payload mass, for each re-centring mode", runLoadSensitivity},
-        {"report", "FILE -o REPORT.pdf", "vector PDF design report", runReportCommand},
-        {"comfort", "FILE [--weighting wk|wd] [--no-time] [--json | --csv OUT]",
+        {"report", "FILE", reportOptions, "vector PDF design report", runReportCommand},
+        {"comfort", "FILE", comfortOptions,
          "ride comfort (ISO 2631-1 a_w, SEAT, VDV) and VC criteria under random excitation",
          runComfort},
-        {"validate", "FILE", "check a project file; prints ok or every problem", runValidate},
-        {"examples", "", "list the bundled examples", runExamples},
-        {"elements", "[TYPE] [--json]", "element types: potentials, parameters, units", runElements},
+        {"validate", "FILE", validateOptions, "check a project file; prints ok or every problem",
+         runValidate},
+        {"examples", "", examplesOptions, "list the bundled examples", runExamples},
+        {"elements", "[TYPE]", elementsOptions, "element types: potentials, parameters, units",
+         runElements},
     };
     return table;
+}
+
+QString synopsis(const Command& c) {
+    QStringList words;
+    if (!c.operands.isEmpty())
+        words << c.operands;
+    const QList<OptionSpec> specs = c.options();
+    auto usage = [](const OptionSpec& o) {
+        return o.valueName.isEmpty() ? o.name : o.name + " " + o.valueName;
+    };
+    for (qsizetype i = 0; i < specs.size(); ++i) {
+        const OptionSpec& o = specs[i];
+        if (o.required) {
+            words << usage(o);
+        } else if (o.name == "--json" && i + 1 < specs.size() && specs[i + 1].name == "--csv") {
+            words << "[" + usage(o) + " | " + usage(specs[i + 1]) + "]"; // exclusive outputs
+            ++i;
+        } else {
+            words << "[" + usage(o) + "]";
+        }
+    }
+    return words.join(' ');
 }
 
 bool isHeadless(const QStringList& args) {
@@ -118,12 +139,9 @@ QString helpText() {
       << "  isolab [FILE]                 open the GUI (no FILE: the default example)\n";
     for (const auto& c : commands()) {
         t << "  isolab " << c.name;
-        if (!c.synopsis.isEmpty())
-            t << " " << c.synopsis;
-        t << "\n      " << c.summary;
-        if (!c.run)
-            t << "  [not built yet]";
-        t << "\n";
+        if (const QString args = synopsis(c); !args.isEmpty())
+            t << " " << args;
+        t << "\n      " << c.summary << "\n";
     }
     t << "  isolab --version | --help\n\n"
       << "FILE is a path or example:NAME for a bundled example. PATH names a parameter by its\n"
@@ -145,10 +163,6 @@ int run(const QStringList& args, Io& io) {
     for (const auto& c : commands()) {
         if (c.name != a)
             continue;
-        if (!c.run) {
-            io.err << "isolab " << a << ": not built yet\n";
-            return BadInput;
-        }
         // Every failure ends here as one line on stderr and the exit code of SPEC §3.
         try {
             return c.run(args.mid(2), io);

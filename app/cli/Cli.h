@@ -16,12 +16,28 @@ struct Io {
     QTextStream& err;
 };
 
+/// One option of a sub-command, as parsed and as `--help` shows it.
+struct OptionSpec {
+    OptionSpec(QString name_, QString valueName_, QString help_, bool required_ = false)
+        : name(std::move(name_)), valueName(std::move(valueName_)), help(std::move(help_)),
+          required(required_) {}
+    QString name;      ///< "--json"
+    QString valueName; ///< "" for a flag, else e.g. "OUT"
+    QString help;
+    bool required = false; ///< the command cannot run without it
+};
+
 struct Command {
     QString name;
-    QString synopsis; ///< argument synopsis after the name
+    QString operands; ///< positional arguments: "FILE", "[TYPE]" or ""
+    std::function<QList<OptionSpec>()> options; ///< what the command accepts, in --help order
     QString summary;  ///< one line
-    std::function<int(const QStringList& args, Io& io)> run; ///< empty: not built yet
+    std::function<int(const QStringList& args, Io& io)> run;
 };
+
+/// The argument synopsis after the name, from the operands and the declared options: required
+/// options bare, the others in brackets, --json and --csv as one choice.
+QString synopsis(const Command& c);
 
 /// Every sub-command, in the order `--help` lists them.
 const QList<Command>& commands();

@@ -57,6 +57,9 @@ Options::Options(const QString& command, const QStringList& args, const QList<Op
         throw usageError(QStringLiteral("missing FILE (a path or example:NAME; see isolab %1 "
                                         "--help)")
                              .arg(command));
+    for (const auto& s : specs)
+        if (s.required && !m_values.contains(s.name))
+            throw usageError(QStringLiteral("missing %1 (see isolab %2 --help)").arg(s.name, command));
 }
 
 QString Options::required(const QString& name) const {
@@ -114,11 +117,27 @@ void Options::exclusive(const QStringList& names) const {
         throw usageError(given.join(" and ") + " cannot be combined");
 }
 
+QList<OptionSpec> outputOptions(const QString& what, bool csv) {
+    QList<OptionSpec> o{{"--json", "", "print " + what + " as JSON"}};
+    if (csv)
+        o.append({"--csv", "OUT", "write " + what + " to OUT (- for standard output)"});
+    return o;
+}
+
+int requiredSteps(const Options& opt, const QString& command, int most) {
+    if (!opt.has("--steps"))
+        throw usageError("missing --steps (see isolab " + command + " --help)");
+    const int steps = opt.integer("--steps", 0);
+    if (steps < 1 || steps > most)
+        throw usageError(QStringLiteral("--steps: must be between 1 and %1").arg(most));
+    return steps;
+}
+
 QString commandHelp(const QString& command, const QList<OptionSpec>& specs) {
     QString s;
     for (const auto& c : commands())
         if (c.name == command)
-            s += "usage: isolab " + c.name + (c.synopsis.isEmpty() ? "" : " " + c.synopsis) +
+            s += "usage: isolab " + c.name + (synopsis(c).isEmpty() ? "" : " " + synopsis(c)) +
                  "\n\n" + c.summary + "\n";
     if (!specs.isEmpty()) {
         s += "\noptions:\n";
@@ -154,6 +173,12 @@ QJsonArray numArray(const std::vector<double>& v) {
     for (double x : v)
         a.append(num(x));
     return a;
+}
+
+QString statusString(Status s) { return QString::fromUtf8(statusText(s)); }
+
+QString statusLine(Status s, const std::string& reason) {
+    return statusString(s) + (reason.empty() ? QString() : ": " + QString::fromStdString(reason));
 }
 
 QString jsonText(const QJsonObject& o) {
@@ -201,13 +226,21 @@ QString csvNumber(double v) {
 
 void writeCsv(const QString& path, const QStringList& header,
               const std::vector<std::vector<std::optional<double>>>& rows, Io& io) {
-    QString text = header.join(',') + "\n";
+    std::vector<QStringList> lines;
     for (const auto& r : rows) {
         QStringList cells;
         for (const auto& v : r)
             cells << (v ? csvNumber(*v) : QString());
-        text += cells.join(',') + "\n";
+        lines.push_back(cells);
     }
+    writeCsvText(path, header, lines, io);
+}
+
+void writeCsvText(const QString& path, const QStringList& header,
+                  const std::vector<QStringList>& rows, Io& io) {
+    QString text = header.join(',') + "\n";
+    for (const auto& r : rows)
+        text += r.join(',') + "\n";
     if (path == "-") {
         io.out << text;
         return;

@@ -2,6 +2,7 @@
 // Shared helpers of the sub-commands: option parsing (with per-command --help), loading a
 // project, JSON and table output that never prints NaN, CSV files.
 #include "ProjectFile.h"
+#include "analysis/Status.hpp"
 #include "cli/Cli.h"
 
 #include <QJsonArray>
@@ -37,17 +38,12 @@ struct HelpRequested {
     QString text;
 };
 
-struct OptionSpec {
-    QString name;      ///< "--json"
-    QString valueName; ///< "" for a flag, else e.g. "OUT"
-    QString help;
-};
 
 /// Parsed arguments of one sub-command: one positional FILE (when `wantsFile`) and options.
 class Options {
 public:
-    /// Throws CliError (usage) for unknown options, missing values or a missing FILE, and
-    /// HelpRequested for --help / -h.
+    /// Throws CliError (usage) for unknown options, missing values, a missing required option
+    /// or a missing FILE, and HelpRequested for --help / -h.
     Options(const QString& command, const QStringList& args, const QList<OptionSpec>& specs,
             bool wantsFile = true);
 
@@ -73,6 +69,29 @@ private:
     QMap<QString, QString> m_values;
 };
 
+/// The output options of a command that prints `what`: --json, and --csv OUT unless `csv` is
+/// false. Checked with Options::exclusive({"--json", "--csv"}).
+QList<OptionSpec> outputOptions(const QString& what, bool csv = true);
+/// The value of option `name` among `values` (text → enum), `fallback` when it is absent;
+/// anything else is a usage error listing the choices.
+template <class E>
+E choiceOption(const Options& opt, const QString& name, const QString& fallback,
+               const QList<std::pair<QString, E>>& values) {
+    const QString given = opt.value(name, fallback);
+    QStringList names;
+    for (const auto& [text, value] : values) {
+        if (text == given)
+            return value;
+        names << text;
+    }
+    const QString last = names.takeLast();
+    throw usageError(QStringLiteral("%1: expected %2 or %3, got \"%4\"")
+                         .arg(name, names.join(", "), last, given));
+}
+
+/// The required --steps N of a study, between 1 and `most`.
+int requiredSteps(const Options& opt, const QString& command, int most);
+
 /// Help text of a sub-command (from the command table and its options).
 QString commandHelp(const QString& command, const QList<OptionSpec>& specs);
 
@@ -84,6 +103,11 @@ ProjectDocument loadProject(const QString& file, Io& io, bool quiet = false);
 QJsonValue num(double v);
 QJsonValue num(const std::optional<double>& v);
 QJsonArray numArray(const std::vector<double>& v);
+
+/// A status as JSON and the CLI spell it (statusText: snake_case, SPEC §3).
+QString statusString(Status s);
+/// "status: reason" for stderr and text output ("status" alone without a reason).
+QString statusLine(Status s, const std::string& reason);
 
 /// Indented JSON text of an object, ending in a newline.
 QString jsonText(const QJsonObject& o);
@@ -108,6 +132,9 @@ private:
 /// `path` ("-" = standard output). Throws CliError (2) when the file cannot be written.
 void writeCsv(const QString& path, const QStringList& header,
               const std::vector<std::vector<std::optional<double>>>& rows, Io& io);
+/// The same with each cell already written as text.
+void writeCsvText(const QString& path, const QStringList& header,
+                  const std::vector<QStringList>& rows, Io& io);
 
 /// Full-precision text of a number for CSV ("" when not finite).
 QString csvNumber(double v);

@@ -19,7 +19,7 @@ QJsonValue className(const std::optional<int>& c) {
 }
 
 QJsonObject timeJson(const ComfortTime& t) {
-    QJsonObject o{{"status", q(t.status)},
+    QJsonObject o{{"status", statusString(t.status)},
                   {"payload_weighted_rms", num(t.escaped ? NAN : t.payloadWeightedRms)},
                   {"base_weighted_rms", num(t.escaped ? NAN : t.baseWeightedRms)},
                   {"seat_percent", num(t.escaped ? NAN : t.seatPercent)},
@@ -36,32 +36,29 @@ QJsonObject timeJson(const ComfortTime& t) {
 
 } // namespace
 
-int runComfort(const QStringList& args, Io& io) {
-    const Options opt(
-        "comfort", args,
-        {{"--weighting", "wk|wd",
+QList<OptionSpec> comfortOptions() {
+    return QList<OptionSpec>{{"--weighting", "wk|wd",
           "ISO 2631-1 frequency weighting (default: wk for a vertical payload, wd for a "
           "horizontal one)"},
-         {"--no-time", "", "skip the time-domain run (VDV, crest factor, largest stroke)"},
-         {"--json", "", "print every figure, the time-domain run and the VC bands as JSON"},
-         {"--csv", "OUT",
-          "write the spectra (base, payload, weighted, stroke PSDs against frequency) to OUT "
-          "(- for standard output)"}});
+         {"--no-time", "", "skip the time-domain run (VDV, crest factor, largest stroke)"}} +
+            outputOptions("the figures (JSON: every figure, the time-domain run and the VC "
+                          "bands; CSV: the base, payload, weighted and stroke PSDs)");
+}
+
+int runComfort(const QStringList& args, Io& io) {
+    const Options opt("comfort", args, comfortOptions());
     opt.exclusive({"--json", "--csv"});
     const ProjectDocument doc = loadProject(opt.file(), io);
     Weighting weighting = defaultWeighting(doc.design);
-    if (opt.has("--weighting")) {
-        const QString w = opt.value("--weighting");
-        if (w != "wk" && w != "wd")
-            throw usageError("--weighting: expected wk or wd, got \"" + w + "\"");
-        weighting = w == "wk" ? Weighting::Wk : Weighting::Wd;
-    }
+    if (opt.has("--weighting"))
+        weighting = choiceOption<Weighting>(opt, "--weighting", "",
+                                            {{"wk", Weighting::Wk}, {"wd", Weighting::Wd}});
     const Model model = Model::build(doc.design);
     const StaticResult st = analyzeStatics(model);
     const ComfortResult r = computeComfort(model, st, weighting, !opt.has("--no-time"));
-    if (r.status != "ok") {
+    if (r.status != Status::Ok) {
         if (opt.has("--json"))
-            io.out << jsonText({{"status", q(r.status)}, {"reason", q(r.reason)}});
+            io.out << jsonText({{"status", statusString(r.status)}, {"reason", q(r.reason)}});
         throw analysisError(opt.file() + ": " + q(r.reason));
     }
 
@@ -71,7 +68,7 @@ int runComfort(const QStringList& args, Io& io) {
                        {"base_velocity_rms", numArray(r.vc.baseVelocityRms)},
                        {"class", className(r.vc.payloadClass)},
                        {"base_class", className(r.vc.baseClass)}};
-        QJsonObject o{{"status", r.time && r.time->status != "ok" ? q(r.time->status) : "ok"},
+        QJsonObject o{{"status", statusString(r.time ? r.time->status : Status::Ok)},
                       {"weighting", toString(r.weighting)},
                       {"fn_hz", num(st.operatingPoint->fnHz)},
                       {"base_rms", num(r.baseRms)},
@@ -125,9 +122,9 @@ int runComfort(const QStringList& args, Io& io) {
         io.out << "vibration criterion met: payload " << cls(r.vc.payloadClass) << ", floor "
                << cls(r.vc.baseClass) << "\n";
     }
-    if (r.time && r.time->status != "ok") {
-        io.err << "isolab comfort: " << opt.file() << ": time domain " << q(r.time->status)
-               << (r.time->reason.empty() ? QString() : ": " + q(r.time->reason)) << "\n";
+    if (r.time && r.time->status != Status::Ok) {
+        io.err << "isolab comfort: " << opt.file() << ": time domain "
+               << statusLine(r.time->status, r.time->reason) << "\n";
         return AnalysisFailed;
     }
     return Ok;

@@ -16,4 +16,16 @@ int runExamples(const QStringList& args, Io& io);
 int runElements(const QStringList& args, Io& io);
 int runComfort(const QStringList& args, Io& io);
 
+// The options each command declares (its --help and the synopsis of isolab --help).
+QList<OptionSpec> analyzeOptions();
+QList<OptionSpec> frfOptions();
+QList<OptionSpec> freeOptions();
+QList<OptionSpec> sweepOptions();
+QList<OptionSpec> solveOptions();
+QList<OptionSpec> loadSensitivityOptions();
+QList<OptionSpec> validateOptions();
+QList<OptionSpec> examplesOptions();
+QList<OptionSpec> elementsOptions();
+QList<OptionSpec> comfortOptions();
+
 } // namespace isolab::cli

@@ -142,6 +142,10 @@ QString typeText(const ElementType& t) {
 
 } // namespace
 
+QList<OptionSpec> elementsOptions() {
+    return {{"--json", "", "print a JSON array of element types"}};
+}
+
 int runElements(const QStringList& args, Io& io) {
     // The TYPE is the one positional argument; Options parses the flags (and --help).
     QStringList rest;
@@ -152,7 +156,7 @@ int runElements(const QStringList& args, Io& io) {
         else
             rest << a;
     }
-    const Options opt("elements", rest, {{"--json", "", "print a JSON array of element types"}},
+    const Options opt("elements", rest, elementsOptions(),
                       /*wantsFile=*/false);
 
     std::vector<const ElementType*> shown;

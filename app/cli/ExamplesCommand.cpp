@@ -4,8 +4,12 @@
 
 namespace isolab::cli {
 
+QList<OptionSpec> examplesOptions() {
+    return {};
+}
+
 int runExamples(const QStringList& args, Io& io) {
-    const Options opt("examples", args, {}, /*wantsFile=*/false);
+    const Options opt("examples", args, examplesOptions(), /*wantsFile=*/false);
     const QStringList names = ProjectFile::exampleNames();
     qsizetype width = 0;
     for (const auto& n : names)

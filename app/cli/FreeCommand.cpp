@@ -10,16 +10,17 @@
 
 namespace isolab::cli {
 
-int runFree(const QStringList& args, Io& io) {
-    const Options opt(
-        "free", args,
-        {{"--initial", "Q0",
+QList<OptionSpec> freeOptions() {
+    return QList<OptionSpec>{{"--initial", "Q0",
           "initial displacement from the operating point (default: a quarter of the well's "
           "escape amplitude, at most a tenth of the range)"},
          {"--duration", "S", "seconds to simulate (default: ten linear periods)"},
-         {"--samples", "N", "number of samples (default 2000)"},
-         {"--json", "", "print t, q, period and log decrement as JSON"},
-         {"--csv", "OUT", "write t, q, v to OUT (- for standard output)"}});
+         {"--samples", "N", "number of samples (default 2000)"}} +
+            outputOptions("t, q, v (JSON: also the period and log decrement)");
+}
+
+int runFree(const QStringList& args, Io& io) {
+    const Options opt("free", args, freeOptions());
     opt.exclusive({"--json", "--csv"});
     const double duration = opt.number("--duration", 0);
     if (duration < 0)
@@ -41,7 +42,7 @@ int runFree(const QStringList& args, Io& io) {
     }
     const FreeResponse r = freeResponse(model, st, initial, duration, samples);
     if (opt.has("--json")) {
-        QJsonObject o{{"status", QString::fromStdString(r.status)},
+        QJsonObject o{{"status", statusString(r.status)},
                       {"initial", num(initial)},
                       {"t", numArray(r.t)},
                       {"q", numArray(r.q)},
@@ -58,7 +59,7 @@ int runFree(const QStringList& args, Io& io) {
         writeCsv(opt.value("--csv"), {"t_s", "q", "v"}, rows, io);
     } else {
         io.out << "initial displacement: " << cell(initial) << "\n"
-               << "status: " << QString::fromStdString(r.status) << "\n"
+               << "status: " << statusString(r.status) << "\n"
                << "period: " << cell(r.periodS) << " s";
         if (r.periodS && *r.periodS > 0)
             io.out << " (" << cell(1.0 / *r.periodS, 4) << " Hz)";
@@ -69,9 +70,8 @@ int runFree(const QStringList& args, Io& io) {
             t.add({cell(r.t[i]), cell(r.q[i]), i < r.v.size() ? cell(r.v[i]) : "—"});
         io.out << t.text();
     }
-    if (r.status != "ok") {
-        io.err << "isolab free: " << opt.file() << ": " << QString::fromStdString(r.status)
-               << (r.reason.empty() ? QString() : ": " + QString::fromStdString(r.reason)) << "\n";
+    if (r.status != Status::Ok) {
+        io.err << "isolab free: " << opt.file() << ": " << statusLine(r.status, r.reason) << "\n";
         return AnalysisFailed;
     }
     return Ok;

@@ -40,7 +40,7 @@ void hbText(const FrfResult& r, const Options& opt, Io& io) {
     }
     const FrfSummary& s = r.summary;
     io.out << "method: hb (" << r.harmonics << " harmonics), status: "
-           << QString::fromStdString(r.status)
+           << statusString(r.status)
            << (r.reason.empty() ? QString() : " (" + QString::fromStdString(r.reason) + ")") << "\n";
     io.out << "peak (stable points): T = " << cell(s.peakTransmissibility) << " at "
            << cell(s.peakFrequencyHz) << " Hz\n"
@@ -61,10 +61,8 @@ void hbText(const FrfResult& r, const Options& opt, Io& io) {
 
 } // namespace
 
-int runFrf(const QStringList& args, Io& io) {
-    const Options opt(
-        "frf", args,
-        {{"--method", "linear|time|hb",
+QList<OptionSpec> frfOptions() {
+    return QList<OptionSpec>{{"--method", "linear|time|hb",
           "linear: closed form at the operating point (default); time: stepped sine; hb: "
           "harmonic balance"},
          {"--direction", "up|down|both", "sweep direction of the time method (default both)"},
@@ -73,29 +71,22 @@ int runFrf(const QStringList& args, Io& io) {
           "response at f_min: detached branches (isolas) are not searched for"},
          {"--frequencies", "F1,F2,...", "frequencies in Hz (default: the design's excitation grid)"},
          {"--amplitude", "Y", "base amplitude (default: excitation.amplitude of the design)"},
-         {"--force", "F0", "force amplitude of a force excitation (default: excitation.force)"},
-         {"--json", "", "print the result as JSON"},
-         {"--csv", "OUT", "write frequency and transmissibility to OUT (- for standard output)"}});
+         {"--force", "F0", "force amplitude of a force excitation (default: excitation.force)"}} +
+            outputOptions("the transmissibility");
+}
+
+int runFrf(const QStringList& args, Io& io) {
+    const Options opt("frf", args, frfOptions());
     opt.exclusive({"--json", "--csv"});
     FrfOptions fo;
-    const QString method = opt.value("--method", "linear");
-    if (method == "linear")
-        fo.method = FrfMethod::Linear;
-    else if (method == "time")
-        fo.method = FrfMethod::Time;
-    else if (method == "hb")
-        fo.method = FrfMethod::HarmonicBalance;
-    else
-        throw usageError("--method: expected linear, time or hb, got \"" + method + "\"");
-    const QString dir = opt.value("--direction", "both");
-    if (dir == "up")
-        fo.direction = SweepDirection::Up;
-    else if (dir == "down")
-        fo.direction = SweepDirection::Down;
-    else if (dir == "both")
-        fo.direction = SweepDirection::Both;
-    else
-        throw usageError("--direction: expected up, down or both, got \"" + dir + "\"");
+    fo.method = choiceOption<FrfMethod>(opt, "--method", "linear",
+                                        {{"linear", FrfMethod::Linear},
+                                         {"time", FrfMethod::Time},
+                                         {"hb", FrfMethod::HarmonicBalance}});
+    fo.direction = choiceOption<SweepDirection>(opt, "--direction", "both",
+                                                {{"up", SweepDirection::Up},
+                                                 {"down", SweepDirection::Down},
+                                                 {"both", SweepDirection::Both}});
     fo.frequenciesHz = opt.numberList("--frequencies");
     for (double f : fo.frequenciesHz)
         if (!(f > 0))
@@ -115,13 +106,13 @@ int runFrf(const QStringList& args, Io& io) {
     const Model model = Model::build(doc.design);
     const StaticResult st = analyzeStatics(model);
     const FrfResult r = computeFrf(model, st, fo);
-    const bool ok = r.status == "ok" || r.status == "unbounded"; // unbounded: a result too
+    const bool ok = r.status == Status::Ok || r.status == Status::Unbounded; // unbounded: a result too
     const bool twoBranches = r.hasUp && r.hasDown;
     const FrfSummary& s = r.summary;
 
     if (opt.has("--json")) {
         QJsonObject o;
-        o.insert("status", QString::fromStdString(r.status));
+        o.insert("status", statusString(r.status));
         if (!r.reason.empty())
             o.insert("reason", QString::fromStdString(r.reason));
         o.insert("method", toString(r.method));
@@ -182,7 +173,7 @@ int runFrf(const QStringList& args, Io& io) {
                      out, io);
         } else {
             io.out << "method: " << toString(r.method) << ", status: "
-                   << QString::fromStdString(r.status)
+                   << statusString(r.status)
                    << (r.reason.empty() ? QString() : " (" + QString::fromStdString(r.reason) + ")")
                    << "\n";
             io.out << "peak: T = " << cell(s.peakTransmissibility) << " at "
@@ -202,8 +193,7 @@ int runFrf(const QStringList& args, Io& io) {
         }
     }
     if (!ok) {
-        io.err << "isolab frf: " << opt.file() << ": " << QString::fromStdString(r.status)
-               << (r.reason.empty() ? QString() : ": " + QString::fromStdString(r.reason)) << "\n";
+        io.err << "isolab frf: " << opt.file() << ": " << statusLine(r.status, r.reason) << "\n";
         return AnalysisFailed;
     }
     return Ok;

@@ -35,22 +35,27 @@ void useOffscreenPlatform() {
     }
 }
 
-int runReportCommand(const QStringList& args, Io& io) {
-    const Options opt("report", args,
-                      {{"-o", "REPORT.pdf", "the PDF to write (required)"},
-                       {"--output", "REPORT.pdf", "the same as -o"},
+QList<OptionSpec> reportOptions() {
+    return {{"-o", "REPORT.pdf", "the PDF to write (--output REPORT.pdf is the same)", true},
                        {"--points", "N",
                         "frequencies of the transmissibility grid (default: excitation.points "
                         "of the design)"},
                        {"--no-time", "", "skip the time-domain (stepped-sine) transmissibility"},
                        {"--timeout", "S",
                         "wall-clock limit of each time-domain sweep in seconds (default 300)"},
-                       {"--quiet", "", "no progress on standard error"}});
-    if (opt.has("-o") && opt.has("--output"))
-        throw usageError("give the output once (-o or --output)");
-    const QString out = opt.has("-o") ? opt.value("-o") : opt.value("--output");
+                       {"--quiet", "", "no progress on standard error"}};
+}
+
+int runReportCommand(const QStringList& args, Io& io) {
+    // --output is another spelling of -o (one option: given both, it is given twice).
+    QStringList spelled = args;
+    for (QString& a : spelled)
+        if (a == "--output" || a.startsWith("--output="))
+            a.replace(0, 8, "-o");
+    const Options opt("report", spelled, reportOptions());
+    const QString out = opt.value("-o");
     if (out.isEmpty())
-        throw usageError("missing -o REPORT.pdf (see isolab report --help)");
+        throw usageError("-o: the PDF file name is empty");
     ReportOptions ro;
     ro.frfPoints = opt.integer("--points", 0);
     if (opt.has("--points") && (ro.frfPoints < 2 || ro.frfPoints > 100000))

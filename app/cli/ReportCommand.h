@@ -13,6 +13,7 @@
 namespace isolab::cli {
 
 int runReportCommand(const QStringList& args, Io& io);
+QList<OptionSpec> reportOptions();
 
 /// True when the invocation (args[0] = program) is a sub-command that draws widgets: `report`.
 bool needsGuiApplication(const QStringList& args);

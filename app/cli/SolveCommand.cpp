@@ -6,13 +6,15 @@
 
 namespace isolab::cli {
 
-int runSolve(const QStringList& args, Io& io) {
-    const Options opt(
-        "solve", args,
-        {{"--param", "PATH", "the parameter's JSON path, e.g. added[0].stiffness"},
-         {"--target-fn", "F", "the natural frequency wanted at the operating point, Hz"},
+QList<OptionSpec> solveOptions() {
+    return {{"--param", "PATH", "the parameter's JSON path, e.g. added[0].stiffness", true},
+         {"--target-fn", "F", "the natural frequency wanted at the operating point, Hz", true},
          {"--bracket", "X,Y", "search between X and Y (default: value/10 … value·10)"},
-         {"--json", "", "print {\"value\": …} as JSON"}});
+         {"--json", "", "print {\"value\": …} as JSON"}};
+}
+
+int runSolve(const QStringList& args, Io& io) {
+    const Options opt("solve", args, solveOptions());
     const QString param = opt.required("--param");
     const double target = opt.requiredNumber("--target-fn");
     if (!(target > 0))
@@ -28,7 +30,7 @@ int runSolve(const QStringList& args, Io& io) {
     const SolveResult r = solveForFn(doc.design, param.toStdString(), target, bracket);
     const QString reason = QString::fromStdString(r.reason);
     if (opt.has("--json")) {
-        QJsonObject o{{"status", r.ok ? "ok" : "failed"},
+        QJsonObject o{{"status", statusString(r.ok ? Status::Ok : Status::Failed)},
                       {"param", param},
                       {"value", r.ok ? num(r.value) : QJsonValue(QJsonValue::Null)},
                       {"fn_hz", r.ok ? num(r.fnHz) : QJsonValue(QJsonValue::Null)}};

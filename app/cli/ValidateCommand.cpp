@@ -4,8 +4,12 @@
 
 namespace isolab::cli {
 
+QList<OptionSpec> validateOptions() {
+    return {};
+}
+
 int runValidate(const QStringList& args, Io& io) {
-    const Options opt("validate", args, {});
+    const Options opt("validate", args, validateOptions());
     const ProjectDocument doc = loadProject(opt.file(), io, /*quiet=*/true);
     for (const auto& w : doc.warnings)
         io.out << "warning: " << w << "\n";

@@ -252,9 +252,9 @@ void AnalysisDocks::onTime(const std::shared_ptr<const TimeFrfRun>& run) {
     m_time = run;
     m_trans->setProgress(-1);
     m_trans->setTime(run->frf);
-    showStatus(run->frf.status == "ok"
+    showStatus(run->frf.status == Status::Ok
                    ? tr("Time-domain FRF: %1 s").arg(run->seconds, 0, 'f', 1)
-                   : tr("Time-domain FRF: %1").arg(QString::fromStdString(run->frf.status)),
+                   : tr("Time-domain FRF: %1").arg(QString::fromUtf8(statusSentence(run->frf.status))),
                -1);
     updateRows();
 }
@@ -280,8 +280,8 @@ void AnalysisDocks::updateRows() {
         jumps = tr("time domain off");
     else if (!m_time)
         jumps = m_runner->isBusy() ? tr("computing…") : none;
-    else if (m_time->frf.status != "ok")
-        jumps = QString::fromStdString(m_time->frf.reason.empty() ? m_time->frf.status
+    else if (m_time->frf.status != Status::Ok)
+        jumps = QString::fromStdString(m_time->frf.reason.empty() ? statusSentence(m_time->frf.status)
                                                                   : m_time->frf.reason);
     else if (!m_time->frf.summary.jumpDownHz && !m_time->frf.summary.jumpUpHz)
         jumps = tr("none in range");

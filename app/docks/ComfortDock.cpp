@@ -164,8 +164,8 @@ void ComfortDock::updateLinear() {
     clock.start();
     ComfortResult r = linearComfort(*m_cheap->model, m_cheap->statics, weighting());
     m_linearMs = double(clock.nsecsElapsed()) / 1e6;
-    if (r.status != "ok") {
-        m_view->clearLinear(r.status == "no random excitation"
+    if (r.status != Status::Ok) {
+        m_view->clearLinear(r.status == Status::NoRandomExcitation
                                 ? tr("No random excitation: add a floor spectrum below, or import "
                                      "one from a CSV file.")
                                 : QString::fromStdString(r.reason));
@@ -249,10 +249,10 @@ void ComfortDock::start() {
         m_view->setProgress(-1);
         const auto [t, seconds] = watcher->result();
         m_time = t;
-        m_view->setTime(t, t.status == "cancelled"
+        m_view->setTime(t, t.status == Status::Cancelled
                                ? QString()
                                : tr("computed in %1 s").arg(seconds, 0, 'f', 2));
-        if (t.status == "cancelled")
+        if (t.status == Status::Cancelled)
             m_stale = true;
     });
     // `flag` rides along: progress.cancel points into it, and m_cancel is replaced (and the old
@@ -265,7 +265,7 @@ void ComfortDock::start() {
             const Model m = Model::build(design);
             t = timeComfort(m, analyzeStatics(m), w, progress);
         } catch (const std::exception& e) {
-            t.status = "invalid";
+            t.status = Status::Invalid;
             t.reason = e.what();
         }
         return std::make_pair(t, double(clock.nsecsElapsed()) / 1e9);

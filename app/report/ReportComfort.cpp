@@ -54,7 +54,7 @@ std::optional<ComfortResult> computeComfortSection(const SystemResults& combined
     try {
         ComfortResult r = computeComfort(m, combined.cheap.statics, defaultWeighting(m.design()),
                                          timeDomain, progress);
-        if (r.status != "ok")
+        if (r.status != Status::Ok)
             return std::nullopt;
         return r;
     } catch (const std::exception&) {
@@ -91,7 +91,7 @@ HtmlTable comfortTable(const ReportData& d, int section) {
     t.rows << row(QStringLiteral("Stroke rms"), g(r.strokeRms * 1000) + " mm");
     if (r.time) {
         const ComfortTime& tt = *r.time;
-        if (tt.status == "ok") {
+        if (tt.status == Status::Ok) {
             t.rows << row(QStringLiteral("Time domain: payload a<sub>w</sub>"),
                           g(tt.payloadWeightedRms) + " m/s²");
             t.rows << row(QStringLiteral("Time domain: SEAT"), g(tt.seatPercent) + " %");
@@ -100,7 +100,7 @@ HtmlTable comfortTable(const ReportData& d, int section) {
             t.rows << row(QStringLiteral("Time domain: largest stroke"), g(tt.strokeMax * 1000) + " mm");
         } else {
             t.rows << row(QStringLiteral("Time domain"),
-                          QString::fromStdString(tt.status + (tt.reason.empty() ? "" : ": " + tt.reason))
+                          QString::fromStdString(statusSentence(tt.status) + (tt.reason.empty() ? "" : ": " + tt.reason))
                               .toHtmlEscaped());
         }
     }

@@ -52,9 +52,9 @@ void dynamics(SystemResults& s, const ReportOptions& o, double initial, double d
             fo.direction = SweepDirection::Both;
             fo.maxWallSeconds = o.maxWallSeconds;
             s.time = timeFrf(m, st, fo, slice(progress, 0.0, 0.95));
-            if (s.time->status != "ok")
+            if (s.time->status != Status::Ok)
                 notes << QStringLiteral("%1: time-domain transmissibility: %2%3")
-                             .arg(who, QString::fromStdString(s.time->status),
+                             .arg(who, QString::fromUtf8(statusSentence(s.time->status)),
                                   s.time->reason.empty()
                                       ? QString()
                                       : QStringLiteral(" (%1)").arg(
@@ -68,9 +68,9 @@ void dynamics(SystemResults& s, const ReportOptions& o, double initial, double d
     try {
         s.freeInitial = initial;
         s.free = freeResponse(m, st, initial, duration, 2000, slice(progress, 0.95, 1.0));
-        if (s.free->status != "ok")
+        if (s.free->status != Status::Ok)
             notes << QStringLiteral("%1: free response: %2%3")
-                         .arg(who, QString::fromStdString(s.free->status),
+                         .arg(who, QString::fromUtf8(statusSentence(s.free->status)),
                               s.free->reason.empty()
                                   ? QString()
                                   : QStringLiteral(" (%1)").arg(

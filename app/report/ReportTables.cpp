@@ -116,7 +116,7 @@ QString jumpText(const std::optional<FrfResult>& r, std::optional<double> jump) 
         return kDash;
     if (jump)
         return hzText(jump);
-    return r->status == "ok" ? QStringLiteral("none in range") : kDash;
+    return r->status == Status::Ok ? QStringLiteral("none in range") : kDash;
 }
 
 QString stabilityText(const SystemResults& s) {

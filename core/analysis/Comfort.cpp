@@ -1,5 +1,6 @@
 // Linear (spectral) comfort figures and vibration criteria (SPEC §1.5).
 #include "analysis/Comfort.hpp"
+#include "numerics/Grid.hpp"
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 
@@ -100,17 +101,8 @@ ComfortResult linearComfort(const Model& model, const StaticResult& statics, Wei
     ComfortResult r;
     r.weighting = weighting;
     const Design& d = model.design();
-    if (!d.excitation.random) {
-        r.status = "no random excitation";
-        r.reason = "the design has no random excitation (excitation.random)";
+    if (!detail::requireComfortInputs(d, statics, r))
         return r;
-    }
-    if (!statics.operatingPoint) {
-        r.status = "unstable";
-        r.reason = statics.operatingPointReason.empty() ? "no stable operating point"
-                                                        : statics.operatingPointReason;
-        return r;
-    }
     const PsdPoints& psd = d.excitation.random->psd;
     const double K = statics.operatingPoint->stiffness, A = statics.operatingPoint->inertia,
                  c = d.viscousDamping;
@@ -143,9 +135,7 @@ ComfortResult linearComfort(const Model& model, const StaticResult& statics, Wei
     r.seatPercent = r.baseWeightedRms > 0 ? 100 * r.payloadWeightedRms / r.baseWeightedRms : 0;
     r.strokeRms = std::sqrt(integrateLog([&](double f) { return Z2(f) * S(f); }, lo, hi, breaks));
 
-    const int n = std::max(spectrumPoints, 2);
-    for (int i = 0; i < n; ++i) {
-        const double f = lo * std::pow(hi / lo, double(i) / (n - 1));
+    for (const double f : logspace(lo, hi, std::max(spectrumPoints, 2))) {
         const double s = S(f), h2 = H2(f), w2 = W2(f);
         r.spectra.frequencyHz.push_back(f);
         r.spectra.base.push_back(s);
@@ -169,7 +159,7 @@ ComfortResult linearComfort(const Model& model, const StaticResult& statics, Wei
 ComfortResult computeComfort(const Model& model, const StaticResult& statics, Weighting weighting,
                              bool timeDomain, const Progress& progress) {
     ComfortResult r = linearComfort(model, statics, weighting);
-    if (timeDomain && r.status == "ok")
+    if (timeDomain && r.status == Status::Ok)
         r.time = timeComfort(model, statics, weighting, progress);
     return r;
 }

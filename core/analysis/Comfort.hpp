@@ -54,7 +54,7 @@ struct ComfortTime {
     double strokeMax = 0;   ///< largest |z − z_op|
     bool escaped = false;
     double duration = 0, sampleRate = 0; ///< as run (s, Hz)
-    std::string status = "ok";           ///< "ok", "escaped", "cancelled", "unstable"
+    Status status = Status::Ok; ///< Ok, Escaped, Cancelled, Unstable, NoRandomExcitation
     std::string reason;
 };
 
@@ -65,9 +65,23 @@ struct ComfortResult {
     ComfortSpectra spectra;
     VcResult vc;
     std::optional<ComfortTime> time;
-    std::string status = "ok"; ///< "ok", "no random excitation", "unstable"
+    Status status = Status::Ok; ///< Ok, NoRandomExcitation, Unstable
     std::string reason;
 };
+
+namespace detail {
+/// Comfort needs excitation.random and a stable operating point: true when both are there,
+/// otherwise sets `result.status` (NoRandomExcitation, Unstable) and `result.reason`.
+template <class Result>
+bool requireComfortInputs(const Design& design, const StaticResult& statics, Result& result) {
+    if (!design.excitation.random) {
+        result.status = Status::NoRandomExcitation;
+        result.reason = "the design has no random excitation (excitation.random)";
+        return false;
+    }
+    return requireOperatingPoint(statics, result);
+}
+} // namespace detail
 
 /// |H|² of the payload's absolute acceleration over the base acceleration at the operating
 /// point: (K² + (cω)²)/((K − Aω²)² + (cω)²).

@@ -49,17 +49,8 @@ ComfortTime timeComfort(const Model& model, const StaticResult& statics, Weighti
                         const Progress& progress) {
     ComfortTime r;
     const Design& d = model.design();
-    if (!d.excitation.random) {
-        r.status = "no random excitation";
-        r.reason = "the design has no random excitation (excitation.random)";
+    if (!detail::requireComfortInputs(d, statics, r))
         return r;
-    }
-    if (!statics.operatingPoint) {
-        r.status = "unstable";
-        r.reason = statics.operatingPointReason.empty() ? "no stable operating point"
-                                                        : statics.operatingPointReason;
-        return r;
-    }
     const RandomExcitation& rx = *d.excitation.random;
     const OperatingPoint& op = *statics.operatingPoint;
     const double K = op.stiffness, A = op.inertia, c = d.viscousDamping;
@@ -104,7 +95,7 @@ ComfortTime timeComfort(const Model& model, const StaticResult& statics, Weighti
         const double q = op.q + x[0];
         if (!std::isfinite(x[0]) || !bounds.inside(q)) {
             r.escaped = true;
-            r.status = "escaped";
+            r.status = Status::Escaped;
             const double t = (double(k + 1) - double(nWarm)) * dt;
             r.reason = bounds.what(q) + " at t = " + seconds(t) +
                        (k < nWarm ? " (during the warm-up)" : "");
@@ -122,7 +113,7 @@ ComfortTime timeComfort(const Model& model, const StaticResult& statics, Weighti
         }
         if ((k & 4095) == 0) {
             if (progress.cancelled()) {
-                r.status = "cancelled";
+                r.status = Status::Cancelled;
                 r.reason = "cancelled";
                 return r;
             }

@@ -30,7 +30,7 @@ struct FrfOptions {
     double odeAbsTol = 1e-12; ///< scaled by the amplitude
     int maxPeriods = 4000;    ///< per frequency, then the point is flagged "not converged"
     bool parallel = true;     ///< up and down sweeps on two threads
-    /// Wall-clock guard for the whole computation; then status "timeout" (never a hang).
+    /// Wall-clock guard for the whole computation; then Status::Timeout (never a hang).
     double maxWallSeconds = 120;
 };
 
@@ -65,7 +65,7 @@ struct FrfResult {
     int harmonics = 0;              ///< HB
     std::optional<double> truncation; ///< HB: max over the branch of |highest harmonic|/|fundamental|
     std::vector<double> periodDoublingHz; ///< HB: where a multiplier passes through −1
-    std::string status = "ok"; ///< "ok", "cancelled", "escaped", "unstable", …
+    Status status = Status::Ok; ///< Ok, Cancelled, Escaped, Unstable, Timeout, Unbounded, …
     std::string reason;        ///< e.g. "escaped the well at 3.4 Hz"
 };
 
@@ -94,7 +94,7 @@ struct FreeResponse {
     std::vector<double> t, q, v;
     std::optional<double> periodS;      ///< from zero crossings about the operating point
     std::optional<double> logDecrement; ///< from successive peaks
-    std::string status = "ok";
+    Status status = Status::Ok; ///< Ok, Unstable, Escaped, Cancelled, Timeout, Failed
     std::string reason;
 };
 

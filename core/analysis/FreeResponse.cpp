@@ -65,17 +65,13 @@ std::string seconds(double t) {
 FreeResponse freeResponse(const Model& model, const StaticResult& statics, double initial,
                           double duration, int samples, const Progress& progress) {
     FreeResponse r;
-    if (!statics.operatingPoint) {
-        r.status = "unstable";
-        r.reason = statics.operatingPointReason.empty() ? "no stable operating point"
-                                                        : statics.operatingPointReason;
+    if (!requireOperatingPoint(statics, r))
         return r;
-    }
     const OperatingPoint& op = *statics.operatingPoint;
     const detail::WellBounds bounds = detail::wellBounds(model, statics);
     const double q0 = op.q + initial;
     if (!std::isfinite(initial) || !bounds.inside(q0)) {
-        r.status = "escaped";
+        r.status = Status::Escaped;
         r.reason = "the initial displacement is outside the well";
         return r;
     }
@@ -128,7 +124,7 @@ FreeResponse freeResponse(const Model& model, const StaticResult& statics, doubl
             const auto [ta, tb] = stepper.do_step(sys);
             const State after = stepper.current_state();
             if (!bounds.inside(after[0]) || !std::isfinite(after[0])) {
-                r.status = "escaped";
+                r.status = Status::Escaped;
                 r.reason = bounds.what(std::isfinite(after[0]) ? after[0] : bounds.hi) + " at t = " +
                            seconds(tb);
                 break;
@@ -154,21 +150,21 @@ FreeResponse freeResponse(const Model& model, const StaticResult& statics, doubl
                     peaks.push_back(side * (tmp[0] - op.q));
             }
             if (progress.cancelled()) {
-                r.status = "cancelled";
+                r.status = Status::Cancelled;
                 r.reason = "cancelled";
                 break;
             }
             if ((++steps & 255) == 0) {
                 progress(std::min(1.0, tb / duration));
                 if (std::chrono::steady_clock::now() > deadline || steps > 50'000'000) {
-                    r.status = "timeout";
+                    r.status = Status::Timeout;
                     r.reason = "stopped at t = " + seconds(tb);
                     break;
                 }
             }
         }
     } catch (const std::exception& e) {
-        r.status = "failed";
+        r.status = Status::Failed;
         r.reason = e.what();
     }
     // Period: first to third crossing of the operating point (one whole oscillation).
@@ -180,7 +176,7 @@ FreeResponse freeResponse(const Model& model, const StaticResult& statics, doubl
         ++n;
     if (n >= 2)
         r.logDecrement = std::log(peaks[0] / peaks[n - 1]) / static_cast<double>(n - 1);
-    if (r.status == "ok")
+    if (r.status == Status::Ok)
         progress(1.0);
     return r;
 }

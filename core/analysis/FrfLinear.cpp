@@ -1,5 +1,6 @@
 // Closed-form linear transmissibility at the operating point, the frequency grid and dispatch.
 #include "analysis/Dynamics.hpp"
+#include "numerics/Grid.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,19 +11,11 @@ namespace isolab {
 
 std::vector<double> frequencyGrid(const Design& design) {
     const Excitation& e = design.excitation;
-    std::vector<double> f;
     if (e.points <= 0 || !(e.fMin > 0) || !(e.fMax > 0))
-        return f;
-    if (e.points == 1 || e.fMax == e.fMin)
+        return {};
+    if (e.fMax == e.fMin)
         return {e.fMin};
-    f.reserve(static_cast<std::size_t>(e.points));
-    const double l0 = std::log(e.fMin), l1 = std::log(e.fMax);
-    for (int i = 0; i < e.points; ++i)
-        f.push_back(std::exp(l0 + (l1 - l0) * i / (e.points - 1)));
-    // Exact end points: log/exp round-off would otherwise move f_max by an ulp or two.
-    f.front() = e.fMin;
-    f.back() = e.fMax;
-    return f;
+    return logspace(e.fMin, e.fMax, e.points);
 }
 
 FrfResult linearFrf(const Model& model, const StaticResult& statics, const FrfOptions& options) {
@@ -32,10 +25,7 @@ FrfResult linearFrf(const Model& model, const StaticResult& statics, const FrfOp
     r.hasDown = false;
     r.up.frequencyHz =
         options.frequenciesHz.empty() ? frequencyGrid(model.design()) : options.frequenciesHz;
-    if (!statics.operatingPoint) {
-        r.status = "unstable";
-        r.reason = statics.operatingPointReason.empty() ? "no stable operating point"
-                                                        : statics.operatingPointReason;
+    if (!requireOperatingPoint(statics, r)) {
         r.up.frequencyHz.clear();
         return r;
     }

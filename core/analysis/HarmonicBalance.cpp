@@ -124,7 +124,7 @@ HbBranch traceHarmonicBalance(const Model& model, const StaticResult& statics,
     HbBranch out;
     out.harmonics = std::clamp(options.harmonics, 1, 64);
     if (!statics.operatingPoint) {
-        out.status = "unstable";
+        out.status = Status::Unstable;
         out.reason = statics.operatingPointReason.empty() ? "no stable operating point"
                                                           : statics.operatingPointReason;
         return out;
@@ -140,7 +140,7 @@ HbBranch traceHarmonicBalance(const Model& model, const StaticResult& statics,
         points = static_cast<int>(options.frequenciesHz.size());
     }
     if (!(fMin > 0) || !(fMax > fMin)) {
-        out.status = "not_converged";
+        out.status = Status::NotConverged;
         out.reason = "harmonic balance needs a frequency range f_min < f_max";
         return out;
     }
@@ -173,7 +173,7 @@ HbBranch traceHarmonicBalance(const Model& model, const StaticResult& statics,
         return p;
     };
     auto escapedAt = [&](double q, double f) {
-        out.status = "escaped";
+        out.status = Status::Escaped;
         out.reason = "the orbit " + std::string(sys.bounds().what(q) == "escaped the well"
                                                     ? "escaped the well"
                                                     : "left the design range") +
@@ -183,7 +183,7 @@ HbBranch traceHarmonicBalance(const Model& model, const StaticResult& statics,
     Vec y(N + 1);
     y.head(N) = sys.linearSolution(kTwoPi * fMin);
     if (!tr.correctAt(y, muMin)) {
-        out.status = "not_converged";
+        out.status = Status::NotConverged;
         out.reason = "no harmonic-balance solution at f_min = " + hz(fMin);
         return out;
     }
@@ -195,7 +195,7 @@ HbBranch traceHarmonicBalance(const Model& model, const StaticResult& statics,
     Vec t, e = Vec::Zero(N + 1);
     e[N] = 1;
     if (!tr.tangent(y, e, t)) {
-        out.status = "not_converged";
+        out.status = Status::NotConverged;
         out.reason = "singular harmonic-balance equations at f_min";
         return out;
     }
@@ -249,17 +249,17 @@ HbBranch traceHarmonicBalance(const Model& model, const StaticResult& statics,
     bool finished = false;
     while (!finished) {
         if (progress.cancelled()) {
-            out.status = "cancelled";
+            out.status = Status::Cancelled;
             out.reason = "cancelled";
             return out;
         }
         if (Clock::now() > deadline) {
-            out.status = "timeout";
+            out.status = Status::Timeout;
             out.reason = "stopped after " + std::to_string(options.maxWallSeconds) + " s";
             return out;
         }
         if (out.points.size() >= kMaxPoints) {
-            out.status = "not_converged";
+            out.status = Status::NotConverged;
             out.reason = "the continuation took more than " + std::to_string(kMaxPoints) +
                          " steps (last at " + hz(out.points.back().frequencyHz) + ")";
             break;
@@ -279,7 +279,7 @@ HbBranch traceHarmonicBalance(const Model& model, const StaticResult& statics,
         if (!ok) {
             ds /= 2;
             if (ds < kDsMin) {
-                out.status = "not_converged";
+                out.status = Status::NotConverged;
                 out.reason = "the continuation stalled at " + hz(out.points.back().frequencyHz);
                 break;
             }
@@ -362,7 +362,7 @@ FrfResult harmonicBalanceFrf(const Model& model, const StaticResult& statics,
         r.up.converged.push_back(true);
         r.up.stable.push_back(p.stable);
     }
-    if (P.empty() || r.status == "cancelled" || r.status == "timeout")
+    if (P.empty() || r.status == Status::Cancelled || r.status == Status::Timeout)
         return r;
     r.truncation = b.truncation;
     FrfSummary& s = r.summary;
@@ -426,9 +426,9 @@ FrfResult harmonicBalanceFrf(const Model& model, const StaticResult& statics,
     }
     // A resonant branch still climbing at f_max never turned back inside the range.
     if (best && *best + 1 == P.size() && P.size() > 1 && !down &&
-        P[P.size() - 2].transmissibility < P.back().transmissibility && r.status == "ok" &&
+        P[P.size() - 2].transmissibility < P.back().transmissibility && r.status == Status::Ok &&
         P.back().transmissibility > 1) {
-        r.status = "unbounded";
+        r.status = Status::Unbounded;
         r.reason = "the resonant branch does not turn back below f_max = " +
                    hz(P.back().frequencyHz);
     }
@@ -470,10 +470,10 @@ FrfResult harmonicBalanceFrf(const Model& model, const StaticResult& statics,
             s.isolationOnsetHz = std::max(onset, pf);
             break;
         }
-    if (r.status == "ok" && b.truncation > 1e-3)
+    if (r.status == Status::Ok && b.truncation > 1e-3)
         r.reason = "truncation " + std::to_string(b.truncation) +
                    " above 1e-3: more harmonics (--harmonics) would change the result";
-    if (r.status == "ok" && !r.periodDoublingHz.empty() && r.reason.empty())
+    if (r.status == Status::Ok && !r.periodDoublingHz.empty() && r.reason.empty())
         r.reason = "period doubling at " + hz(r.periodDoublingHz.front());
     return r;
 }

@@ -30,7 +30,7 @@ struct HbBranch {
     std::vector<double> periodDoublingHz;
     int harmonics = 0;
     double truncation = 0; ///< max over the branch of |highest harmonic| / |fundamental|
-    std::string status = "ok"; ///< ok, unstable, escaped, not_converged, cancelled, timeout
+    Status status = Status::Ok; ///< Ok, Unstable, Escaped, NotConverged, Cancelled, Timeout
     std::string reason;
 };
 

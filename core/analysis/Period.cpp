@@ -156,14 +156,14 @@ FrequencyCurve fnVsAmplitude(const Model& model, const StaticResult& statics,
                              const std::vector<double>& amplitudes, double relTol) {
     FrequencyCurve c;
     if (!statics.operatingPoint || !statics.well) {
-        c.status = "no_operating_point";
+        c.status = Status::Unstable;
         c.reason = statics.operatingPointReason.empty() ? "no stable operating point"
                                                         : statics.operatingPointReason;
         return c;
     }
     for (double a : amplitudes)
         if (!(a >= 0) || !std::isfinite(a)) {
-            c.status = "bad_amplitude";
+            c.status = Status::BadAmplitude;
             c.reason = "amplitudes must be finite and not negative";
             return c;
         }

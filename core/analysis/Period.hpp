@@ -20,7 +20,7 @@ struct AmplitudePoint {
 
 struct FrequencyCurve {
     std::vector<AmplitudePoint> points;
-    std::string status = "ok"; ///< "ok", or why nothing could be computed
+    Status status = Status::Ok; ///< Ok, Unstable (no operating point) or BadAmplitude
     std::string reason;
 };
 

@@ -4,6 +4,7 @@
 /// operating point with its linear natural frequency, the potential well, the QZS band and the
 /// Duffing (Taylor) coefficients.
 
+#include "analysis/Status.hpp"
 #include "model/Model.hpp"
 
 #include <array>
@@ -74,6 +75,18 @@ struct StaticResult {
     std::optional<TaylorCoefficients> taylor;
     StabilityClass stability = StabilityClass::Unstable;
 };
+
+/// For an analysis about the operating point: true when there is one; otherwise sets
+/// `result.status` to Status::Unstable and `result.reason` to why (the statics' reason).
+template <class Result>
+bool requireOperatingPoint(const StaticResult& statics, Result& result) {
+    if (statics.operatingPoint)
+        return true;
+    result.status = Status::Unstable;
+    result.reason = statics.operatingPointReason.empty() ? "no stable operating point"
+                                                         : statics.operatingPointReason;
+    return false;
+}
 
 /// Everything of SPEC §1.2 that needs no time integration and no period integral.
 /// Cheap: meant to run on every mouse move.

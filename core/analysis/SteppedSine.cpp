@@ -492,7 +492,7 @@ FrfResult timeFrf(const Model& model, const StaticResult& statics, const FrfOpti
     r.hasUp = options.direction != SweepDirection::Down;
     r.hasDown = options.direction != SweepDirection::Up;
     if (!statics.operatingPoint) {
-        r.status = "unstable";
+        r.status = Status::Unstable;
         r.reason = statics.operatingPointReason.empty() ? "no stable operating point"
                                                         : statics.operatingPointReason;
         return r;
@@ -525,24 +525,24 @@ FrfResult timeFrf(const Model& model, const StaticResult& statics, const FrfOpti
 
     auto stopped = [](const Sweep& s, Outcome o) { return s.stop == o; };
     if (stopped(up, Outcome::Cancelled) || stopped(down, Outcome::Cancelled)) {
-        r.status = "cancelled";
+        r.status = Status::Cancelled;
         r.reason = "cancelled";
     } else if (stopped(up, Outcome::Timeout) || stopped(down, Outcome::Timeout)) {
-        r.status = "timeout";
+        r.status = Status::Timeout;
         r.reason = "stopped after " + std::to_string(options.maxWallSeconds) + " s";
     } else if (stopped(up, Outcome::Escaped) || stopped(down, Outcome::Escaped)) {
         const Sweep& s = stopped(up, Outcome::Escaped) ? up : down;
-        r.status = "escaped";
+        r.status = Status::Escaped;
         r.reason = integ.bounds().what(s.escapeQ) + " at " + hz(s.stopHz);
     } else if (stopped(up, Outcome::Failed) || stopped(down, Outcome::Failed)) {
         const Sweep& s = stopped(up, Outcome::Failed) ? up : down;
-        r.status = "failed";
+        r.status = Status::Failed;
         r.reason = "integration failed at " + hz(s.stopHz) + ": " + s.failure;
     }
 
     std::vector<Jump> jumps;
     std::size_t upJumps = 0; // jumps[0, upJumps) are the up sweep's
-    if (r.status != "cancelled" && r.status != "timeout") {
+    if (r.status != Status::Cancelled && r.status != Status::Timeout) {
         const FrfBranch* upOther = r.hasDown ? &down.branch : nullptr;
         const FrfBranch* downOther = r.hasUp ? &up.branch : nullptr;
         std::vector<Jump> ju, jd;
@@ -558,7 +558,7 @@ FrfResult timeFrf(const Model& model, const StaticResult& statics, const FrfOpti
         upJumps = ju.size();
         jumps.insert(jumps.end(), jd.begin(), jd.end());
         if (progress.cancelled()) {
-            r.status = "cancelled";
+            r.status = Status::Cancelled;
             r.reason = "cancelled";
             jumps.clear();
         }
@@ -566,7 +566,7 @@ FrfResult timeFrf(const Model& model, const StaticResult& statics, const FrfOpti
 
     r.up = ascending(std::move(up.branch));
     r.down = ascending(std::move(down.branch));
-    if (r.status == "cancelled")
+    if (r.status == Status::Cancelled)
         return r;
     // The last point on the branch before each jump goes into the arrays: it is the summary's
     // peak when the peak sits on the fold, and the plot and the CLI arrays must show it too.
@@ -583,7 +583,7 @@ FrfResult timeFrf(const Model& model, const StaticResult& statics, const FrfOpti
     std::size_t notConverged = 0;
     for (const FrfBranch* b : {&r.up, &r.down})
         notConverged += static_cast<std::size_t>(std::count(b->converged.begin(), b->converged.end(), false));
-    if (notConverged > 0 && r.status == "ok")
+    if (notConverged > 0 && r.status == Status::Ok)
         r.reason = std::to_string(notConverged) + " point(s) did not reach a steady state within " +
                    std::to_string(options.maxPeriods) + " periods";
     return r;

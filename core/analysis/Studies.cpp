@@ -3,6 +3,7 @@
 
 #include "analysis/Dynamics.hpp"
 #include "model/ParamPath.hpp"
+#include "numerics/Grid.hpp"
 
 #include <boost/math/tools/roots.hpp>
 
@@ -16,6 +17,15 @@ namespace isolab {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// The studies' cancellation point: marks the result cancelled when the user asked for it.
+template <class Result> bool cancelled(const Progress& progress, Result& r) {
+    if (!progress.cancelled())
+        return false;
+    r.status = Status::Cancelled;
+    r.reason = "cancelled";
+    return true;
+}
 
 std::string fmt(double v) {
     std::ostringstream s;
@@ -84,16 +94,13 @@ SweepResult sweepParameter(const Design& design, const std::string& path, double
     (void)getParameter(design, path); // throws DesignError for a path that names nothing
     SweepResult r;
     r.param = path;
-    r.points.reserve(static_cast<std::size_t>(steps));
-    for (int i = 0; i < steps; ++i) {
-        if (progress.cancelled()) {
-            r.status = "cancelled";
+    const std::vector<double> values = linspace(from, to, steps);
+    r.points.reserve(values.size());
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        if (cancelled(progress, r))
             return r;
-        }
         SweepPoint p;
-        p.value = steps == 1 ? from : from + (to - from) * i / (steps - 1);
-        if (i == steps - 1 && steps > 1)
-            p.value = to;
+        p.value = values[i];
         Design d = design;
         try {
             setParameter(d, path, p.value);
@@ -106,7 +113,7 @@ SweepResult sweepParameter(const Design& design, const std::string& path, double
                 p.stiffness = s.operatingPoint->stiffness;
                 if (withFrf) {
                     const FrfResult f = linearFrf(m, s, FrfOptions{});
-                    if (f.status == "ok") {
+                    if (f.status == Status::Ok) {
                         p.peakTransmissibility = f.summary.peakTransmissibility;
                         p.peakFrequencyHz = f.summary.peakFrequencyHz;
                     }
@@ -154,14 +161,10 @@ SolveResult solveForFn(const Design& design, const std::string& path, double tar
     // take the sign change nearest the current value.
     const int n = 48;
     const bool geometric = a > 0 && b / a >= 10;
-    std::vector<double> vs(n + 1), hs(n + 1);
-    for (int i = 0; i <= n; ++i) {
-        const double t = double(i) / n;
-        vs[i] = geometric ? a * std::pow(b / a, t) : a + (b - a) * t;
-        if (i == n)
-            vs[i] = b;
+    const std::vector<double> vs = geometric ? logspace(a, b, n + 1) : linspace(a, b, n + 1);
+    std::vector<double> hs(vs.size());
+    for (std::size_t i = 0; i < vs.size(); ++i)
         hs[i] = h(vs[i]);
-    }
     int best = -1;
     for (int i = 0; i < n; ++i) {
         if (!std::isfinite(hs[i]) || !std::isfinite(hs[i + 1]))
@@ -250,16 +253,13 @@ LoadSensitivity loadSensitivity(const Design& design, double m1, double m2, int 
     };
     const std::optional<double> qRef = originalEquilibrium(base.payload.mass);
 
-    r.points.reserve(static_cast<std::size_t>(steps));
-    for (int i = 0; i < steps; ++i) {
-        if (progress.cancelled()) {
-            r.status = "cancelled";
+    const std::vector<double> masses = linspace(m1, m2, steps);
+    r.points.reserve(masses.size());
+    for (std::size_t i = 0; i < masses.size(); ++i) {
+        if (cancelled(progress, r))
             return r;
-        }
         LoadPoint p;
-        p.mass = steps == 1 ? m1 : m1 + (m2 - m1) * i / (steps - 1);
-        if (i == steps - 1 && steps > 1)
-            p.mass = m2;
+        p.mass = masses[i];
         Design d = base;
         d.payload.mass = p.mass;
         const ModeResult none = operatingAt(d);

@@ -26,7 +26,8 @@ struct SweepPoint {
 struct SweepResult {
     std::string param;
     std::vector<SweepPoint> points;
-    std::string status = "ok"; ///< "ok" or "cancelled"
+    Status status = Status::Ok; ///< Ok, Cancelled or Invalid
+    std::string reason;         ///< why, when not Ok
 };
 
 /// Sets the parameter at `path` to `steps` equally spaced values from `from` to `to`.
@@ -58,7 +59,8 @@ struct LoadPoint {
 struct LoadSensitivity {
     std::vector<LoadPoint> points;
     double ratchetStep = 0;
-    std::string status = "ok";
+    Status status = Status::Ok; ///< Ok, Cancelled or Invalid
+    std::string reason;         ///< why, when not Ok
 };
 
 /// fn against payload mass from m1 to m2 (`steps` values). "balance" is solved at the design

@@ -2,6 +2,7 @@
 // core's for the design shown, they follow a drag preview, the time-domain run arrives in the
 // background (and Cancel stops it), a spectrum edit typed into the table is one undo step, a
 // refused value is explained, and the report gains the comfort section.
+#include "support/StatusCompare.h"
 #include "AnalysisRunner.h"
 #include "ComfortView.h"
 #include "MainWindow.h"
@@ -112,7 +113,7 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(cd->time().has_value(), 60000);
         qInfo("time-domain comfort run (driver-seat, 300 s): %.2f s from the change",
               double(clock.elapsed()) / 1000);
-        QCOMPARE(QString::fromStdString(cd->time()->status), QString("ok"));
+        QCOMPARE(cd->time()->status, Status::Ok);
         QVERIFY2(v->timeText().contains("VDV"), qPrintable(v->timeText()));
         if (const QString shot = qEnvironmentVariable("ISOLAB_COMFORT_SHOT"); !shot.isEmpty())
             w.grab().save(shot); // a look at the view, for a person (not a check)
@@ -141,7 +142,7 @@ private slots:
         QVERIFY(cd->isRunning());
         QTest::mouseClick(v->findChild<QPushButton*>("comfortCancel"), Qt::LeftButton);
         QTRY_VERIFY_WITH_TIMEOUT(!cd->isRunning(), 10000);
-        QCOMPARE(QString::fromStdString(cd->time()->status), QString("cancelled"));
+        QCOMPARE(cd->time()->status, Status::Cancelled);
 
         // Remove and add the spectrum back: two undo steps, and the view says why it is empty.
         QTest::mouseClick(v->findChild<QPushButton*>("comfortRemoveSpectrum"), Qt::LeftButton);

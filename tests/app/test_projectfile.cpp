@@ -32,8 +32,6 @@ QString errorOf(const QString& path) {
     return {};
 }
 
-bool pendingElement(const QString& message) { return message.contains("not built yet"); }
-
 } // namespace
 
 class TestProjectFile : public QObject {
@@ -68,8 +66,6 @@ private slots:
         try {
             a = ProjectFile::read("example:" + name);
         } catch (const ProjectFileError& e) {
-            if (pendingElement(e.message()))
-                QSKIP(qPrintable("element not built yet: " + e.message()));
             QFAIL(qPrintable(e.message()));
         }
         QVERIFY2(a.warnings.isEmpty(), qPrintable(a.warnings.join("; ")));
@@ -158,8 +154,6 @@ private slots:
         QFETCH(QString, reason);
         const QString msg = errorOf(data(file));
         QVERIFY2(!msg.isEmpty(), qPrintable(file + " was accepted"));
-        if (pendingElement(msg))
-            QSKIP(qPrintable(msg));
         QVERIFY2(!msg.contains('\n'), qPrintable(msg));
         QVERIFY2(msg.startsWith(data(file) + ": "), qPrintable(msg)); // names the file
         QVERIFY2(msg.contains(": " + path + ": "), qPrintable(msg));  // then the JSON path
@@ -253,8 +247,6 @@ private slots:
         try {
             doc = ProjectFile::read(data("force-table-csv.isolab"));
         } catch (const ProjectFileError& e) {
-            if (pendingElement(e.message()))
-                QSKIP(qPrintable(e.message()));
             QFAIL(qPrintable(e.message()));
         }
         const ElementData& t = doc.design.added[0];
@@ -359,8 +351,6 @@ private slots:
         try {
             a = ProjectFile::fromJson(json, "all.isolab");
         } catch (const ProjectFileError& e) {
-            if (pendingElement(e.message()))
-                QSKIP(qPrintable(e.message()));
             QFAIL(qPrintable(e.message()));
         }
         QVERIFY(a.warnings.isEmpty());

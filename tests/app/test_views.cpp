@@ -1,6 +1,7 @@
 // The analysis views in the workbench: the transmissibility view shows the core's FRF for the
 // design (linear and time), a design change during a time-domain sweep cancels it and the view
 // ends with the new design's curve, exports parse, the solve is one undo step.
+#include "support/StatusCompare.h"
 #include "AnalysisRunner.h"
 #include "ExpensiveRunner.h"
 #include "FreeResponseView.h"
@@ -99,7 +100,7 @@ private slots:
         compareBranch(v->series(Series::OriginalLinear), linO.up, "original alone");
 
         const FrfResult t = coreTime(d);
-        QCOMPARE(QString::fromStdString(t.status), QString("ok"));
+        QCOMPARE(t.status, Status::Ok);
         compareBranch(v->series(Series::TimeUp), t.up, "time up");
         compareBranch(v->series(Series::TimeDown), t.down, "time down");
 
@@ -136,7 +137,7 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(r->timeResult() != nullptr, 60000);
         QVERIFY(r->jobsStarted() > started);
         QCOMPARE(r->timeResult()->generation, r->generation());
-        QCOMPARE(QString::fromStdString(r->timeResult()->frf.status), QString("ok"));
+        QCOMPARE(r->timeResult()->frf.status, Status::Ok);
         // Let any cancelled job finish: nothing may overwrite the view.
         QTest::qWait(300);
         const Design d = p->design();
@@ -158,7 +159,7 @@ private slots:
         clock.start();
         r->cancel();
         QTRY_VERIFY_WITH_TIMEOUT(r->timeResult() != nullptr, 10000);
-        QCOMPARE(QString::fromStdString(r->timeResult()->frf.status), QString("cancelled"));
+        QCOMPARE(r->timeResult()->frf.status, Status::Cancelled);
         qInfo("cancel took %lld ms", static_cast<long long>(clock.elapsed()));
         QVERIFY(w.analysisDocks()->transmissibilityView()->statusText().contains("cancel"));
     }

@@ -3,6 +3,7 @@ file(GLOB ISOLAB_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ben
 add_executable(isolab_bench ${ISOLAB_BENCH_SOURCES})
 target_link_libraries(isolab_bench PRIVATE isolab_core benchmark::benchmark benchmark::benchmark_main
                       isolab_warnings)
+target_include_directories(isolab_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..) # support/
 
 # isolab_gui_bench: from a synthetic mouse move on a drag handle to every cheap view replotted,
 # offscreen; prints median and 95th percentile (not a ctest).

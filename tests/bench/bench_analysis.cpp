@@ -2,6 +2,7 @@
 // Run: build/tests/bench/isolab_bench --benchmark_filter=Analysis
 #include "analysis/Period.hpp"
 #include "analysis/Statics.hpp"
+#include "support/Designs.h"
 
 #include <benchmark/benchmark.h>
 
@@ -9,23 +10,7 @@ using namespace isolab;
 
 namespace {
 /// Driver seat plus magnets: three elements, one "balance".
-Design analysisDesign() {
-    Design d;
-    d.payload.mass = 80;
-    ElementData s = defaultElement("linear_spring");
-    s.numbers["stiffness"] = 9128;
-    s.balance = {"preload"};
-    d.original.push_back(s);
-    ElementData o = defaultElement("oblique_springs");
-    o.numbers = {{"count", 2}, {"stiffness", 2000}, {"free_length", 0.15}, {"span", 0.0602}};
-    d.added.push_back(o);
-    ElementData m = defaultElement("magnets");
-    m.numbers["moment_fixed"] = 0.1;
-    m.numbers["gap"] = 0.2;
-    d.added.push_back(m);
-    d.range = {-0.06, 0.06};
-    return d;
-}
+Design analysisDesign() { return test::driverSeatWithMagnets(); }
 } // namespace
 
 // Curves at 1001 points + equilibria + linear fn (+ well, QZS band, Taylor).

@@ -1,23 +1,12 @@
 // Core speed: what makes dragging feel instant. Run: build/tests/bench/isolab_bench
 #include "model/Model.hpp"
+#include "support/Designs.h"
 
 #include <benchmark/benchmark.h>
 
 using namespace isolab;
 
-static Design threeElementDesign() {
-    Design d;
-    d.payload.mass = 80;
-    d.original.push_back(defaultElement("linear_spring"));
-    ElementData o = defaultElement("oblique_springs");
-    d.added.push_back(o);
-    ElementData m = defaultElement("magnets");
-    m.numbers["moment_fixed"] = 0.1;
-    m.numbers["gap"] = 0.2;
-    d.added.push_back(m);
-    d.range = {-0.06, 0.06};
-    return d;
-}
+static Design threeElementDesign() { return test::driverSeatWithMagnets(); }
 
 static void BM_CurvesTotal1001(benchmark::State& st) {
     const Model m = Model::build(threeElementDesign());

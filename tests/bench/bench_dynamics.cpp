@@ -51,8 +51,8 @@ void BM_CarrellaSteppedSine(benchmark::State& state) {
     std::size_t jumps = 0;
     for (auto _ : state) {
         const FrfResult r = timeFrf(m, st, o);
-        if (r.status != "ok")
-            state.SkipWithError(r.status.c_str());
+        if (r.status != Status::Ok)
+            state.SkipWithError(statusText(r.status));
         jumps = (r.summary.jumpUpHz ? 1 : 0) + (r.summary.jumpDownHz ? 1 : 0);
         benchmark::DoNotOptimize(r);
     }

@@ -34,8 +34,8 @@ void run(benchmark::State& state, const Design& d) {
     std::size_t points = 0, folds = 0;
     for (auto _ : state) {
         const FrfResult r = harmonicBalanceFrf(m, st, o);
-        if (r.status != "ok")
-            state.SkipWithError(r.status.c_str());
+        if (r.status != Status::Ok)
+            state.SkipWithError(statusText(r.status));
         points = r.up.frequencyHz.size();
         folds = r.folds.size();
         benchmark::DoNotOptimize(r);

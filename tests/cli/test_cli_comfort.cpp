@@ -2,6 +2,7 @@
 // figures of the two examples, their agreement between the linear and time-domain runs, the
 // options, the exit statuses, the project-file round trip (version 2 only when the key is
 // present) and validation messages naming the JSON path.
+#include "support/IsolabRun.h"
 #include "ProjectFile.h"
 
 #include <QDir>
@@ -19,28 +20,9 @@ using namespace isolab;
 
 namespace {
 
-struct Result {
-    int code = -1;
-    QString out, err;
-    QJsonObject json() const { return QJsonDocument::fromJson(out.toUtf8()).object(); }
-};
+using Result = test::IsolabRun;
 
-Result run(const QStringList& args, int timeoutMs = 120000) {
-    QProcess p;
-    p.setProgram(ISOLAB_EXE);
-    p.setArguments(args);
-    p.start();
-    p.waitForFinished(timeoutMs);
-    Result r;
-    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = QString::fromUtf8(p.readAllStandardOutput());
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
-}
-
-#define VERIFY_RUN(r, expected)                                                                   \
-    QVERIFY2((r).code == (expected),                                                              \
-             qPrintable(QString("exit %1, stderr: %2").arg((r).code).arg((r).err)))
+Result run(const QStringList& args, int timeoutMs = 120000) { return test::runIsolab(args, timeoutMs); }
 
 QByteArray readAll(const QString& path) {
     QFile f(path);
@@ -154,7 +136,7 @@ private slots:
     void exitOneWithoutRandomExcitation() {
         const Result r = run({"comfort", "example:carrella-qzs", "--json"});
         VERIFY_RUN(r, 1);
-        QCOMPARE(r.json().value("status").toString(), QString("no random excitation"));
+        QCOMPARE(r.json().value("status").toString(), QString("no_random_excitation"));
         QVERIFY2(r.err.contains("excitation.random"), qPrintable(r.err));
         // No stable point: an inverted pendulum alone.
         QTemporaryDir dir;

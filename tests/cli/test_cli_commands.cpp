@@ -1,4 +1,5 @@
 // The sub-commands of SPEC §3, run through the built executable as a user (or script) would.
+#include "support/IsolabRun.h"
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -9,35 +10,17 @@
 
 #include <cmath>
 
+using namespace isolab;
+
 namespace {
 
-struct Result {
-    int code = -1;
-    QString out, err;
-    QJsonObject json() const { return QJsonDocument::fromJson(out.toUtf8()).object(); }
-};
+using Result = test::IsolabRun;
 
-Result run(const QStringList& args, int timeoutMs = 120000) {
-    QProcess p;
-    p.setProgram(ISOLAB_EXE);
-    p.setArguments(args);
-    p.start();
-    p.waitForFinished(timeoutMs);
-    Result r;
-    r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = QString::fromUtf8(p.readAllStandardOutput());
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
-}
+Result run(const QStringList& args, int timeoutMs = 120000) { return test::runIsolab(args, timeoutMs); }
 
-QString data(const QString& name) { return QStringLiteral(ISOLAB_TEST_DATA "/") + name; }
+QString data(const QString& name) { return test::testData(name); }
 
-QString firstLine(const QString& path) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return {};
-    return QString::fromUtf8(f.readLine()).trimmed();
-}
+using test::firstLine;
 
 const QStringList kExamples = {"driver-seat",        "negative-stiffness-vertical",
                                "anti-vibration-table", "series-negative-stiffness",
@@ -45,10 +28,6 @@ const QStringList kExamples = {"driver-seat",        "negative-stiffness-vertica
                                "lacoste",            "air-spring",
                                "euler-spring",       "carrella-qzs",
                                "machine-mount"};
-
-#define VERIFY_RUN(r, expected)                                                                   \
-    QVERIFY2((r).code == (expected),                                                              \
-             qPrintable(QString("exit %1, stderr: %2").arg((r).code).arg((r).err)))
 
 } // namespace
 
@@ -396,6 +375,50 @@ private slots:
                  "--steps", "5", "--json"});
         VERIFY_RUN(r, 0);
         QCOMPARE(r.json()["points"].toArray().size(), 5);
+    }
+
+    void statusesAreSpelledOnce() {
+        // Each status has one snake_case spelling in JSON (core/analysis/Status.hpp).
+        Result r = run({"frf", data("unstable.isolab"), "--json"});
+        VERIFY_RUN(r, 1);
+        QCOMPARE(r.json()["status"].toString(), QString("unstable"));
+        r = run({"sweep", data("unstable.isolab"), "--param", "payload.mass", "--from", "1",
+                 "--to", "2", "--steps", "2", "--json"});
+        VERIFY_RUN(r, 1);
+        QCOMPARE(r.json()["status"].toString(), QString("no_stable_point"));
+        QVERIFY(!r.json()["reason"].toString().isEmpty());
+    }
+
+    void columnNamesAgreeAcrossOutputs() {
+        // One column declaration per command: the JSON key, the CSV header and the table header
+        // are the same word (they used to drift: peak_hz, peak_T, mass).
+        QTemporaryDir dir;
+        const QStringList sweep{"sweep", "example:driver-seat", "--param", "added[0].stiffness",
+                                "--from", "1500", "--to", "2500", "--steps", "3", "--frf"};
+        Result r = run(sweep + QStringList{"--json"});
+        VERIFY_RUN(r, 0);
+        const QJsonObject p0 = r.json()["points"].toArray()[0].toObject();
+        r = run(sweep);
+        VERIFY_RUN(r, 0);
+        const QString tableHeader = r.out.section('\n', 0, 0);
+        for (const char* key : {"fn_hz", "stiffness", "stable", "peak_frequency_hz",
+                                "peak_transmissibility"}) {
+            QVERIFY2(p0.contains(key), key);
+            QVERIFY2(tableHeader.split(' ', Qt::SkipEmptyParts).contains(key),
+                     qPrintable(tableHeader));
+        }
+        const QStringList load{"load-sensitivity", "example:driver-seat", "--from", "60", "--to",
+                               "100", "--steps", "3"};
+        r = run(load + QStringList{"--json"});
+        VERIFY_RUN(r, 0);
+        const QJsonObject l0 = r.json()["points"].toArray()[0].toObject();
+        QCOMPARE(l0["mass_kg"].toDouble(), 60.0);
+        QVERIFY(!l0.contains("mass"));
+        r = run(load);
+        VERIFY_RUN(r, 0);
+        const QString loadHeader = r.out.section('\n', 2, 2); // after "ratchet step: …" and a blank
+        for (const QString& key : l0.keys())
+            QVERIFY2(loadHeader.split(' ', Qt::SkipEmptyParts).contains(key), qPrintable(loadHeader));
     }
 
     void helpPerCommand() {

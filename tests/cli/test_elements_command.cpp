@@ -1,5 +1,6 @@
 // isolab elements: the catalogue as a user reads it, run as the built executable. The test walks
 // the catalogue itself, so a new element or parameter cannot be left out of the output.
+#include "support/IsolabRun.h"
 #include "model/Catalogue.hpp"
 
 #include <QJsonArray>
@@ -15,17 +16,8 @@ using namespace isolab;
 
 class TestElementsCommand : public QObject {
     Q_OBJECT
-    struct Run {
-        int code = -1;
-        QString out, err;
-    };
-    static Run run(const QStringList& args) {
-        QProcess p;
-        p.start(ISOLAB_EXE, args);
-        p.waitForFinished(60000);
-        return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()),
-                QString::fromUtf8(p.readAllStandardError())};
-    }
+    using Run = test::IsolabRun;
+    static Run run(const QStringList& args) { return test::runIsolab(args, 60000); }
     static QString s(const std::string& v) { return QString::fromStdString(v); }
 private slots:
     void jsonListsEveryTypeAndParameter() {

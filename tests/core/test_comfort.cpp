@@ -2,6 +2,8 @@
 // weighting tables, spectral integrals written here, the time-domain run against the linear
 // figures, Gaussian VDV, a Welch estimate of the synthesized series, and a VC class built to a
 // known answer.
+#include "support/Designs.h"
+#include "support/StatusCompare.h"
 #include "analysis/Comfort.hpp"
 #include "analysis/Dynamics.hpp"
 
@@ -46,13 +48,7 @@ double isoWk(double f) {
 
 // m = 10 kg on k = 4000 N/m (fn = 3.183 Hz), vertical, ζ.
 Design linearDesign(double zeta, PsdPoints psd, double duration = 60) {
-    Design d;
-    d.payload.mass = 10;
-    ElementData s = defaultElement("linear_spring");
-    s.numbers["stiffness"] = 4000;
-    d.original.push_back(s);
-    d.viscousDamping = 2 * zeta * std::sqrt(4000.0 * 10);
-    d.range = {-0.05, 0.05};
+    Design d = test::linearSpringMass(zeta);
     RandomExcitation r;
     r.psd = std::move(psd);
     r.duration = duration;
@@ -175,7 +171,7 @@ private slots:
         const Model m = Model::build(d);
         const StaticResult st = analyzeStatics(m);
         const ComfortResult r = linearComfort(m, st, Weighting::Wk);
-        QCOMPARE(QString::fromStdString(r.status), QString("ok"));
+        QCOMPARE(r.status, Status::Ok);
         // The integrals again, by the trapezoid rule on a fine log grid, with H written here.
         const double k = 4000, mass = 10, c = d.viscousDamping;
         double base = 0, pay = 0, bw = 0, pw = 0, z = 0;
@@ -234,7 +230,7 @@ private slots:
         const ComfortResult r = computeComfort(m, st, Weighting::Wk, true);
         QVERIFY(r.time);
         const ComfortTime& t = *r.time;
-        QCOMPARE(QString::fromStdString(t.status), QString("ok"));
+        QCOMPARE(t.status, Status::Ok);
         QVERIFY(!t.escaped);
         const double e = std::abs(t.payloadWeightedRms / r.payloadWeightedRms - 1);
         const double eb = std::abs(t.baseWeightedRms / r.baseWeightedRms - 1);
@@ -349,7 +345,7 @@ private slots:
         const StaticResult st = analyzeStatics(m);
         const ComfortTime t = timeComfort(m, st, Weighting::Wk);
         QVERIFY(t.escaped);
-        QCOMPARE(QString::fromStdString(t.status), QString("escaped"));
+        QCOMPARE(t.status, Status::Escaped);
         QVERIFY(QString::fromStdString(t.reason).contains("left the design range"));
 
         std::atomic<bool> cancel{true};
@@ -357,14 +353,12 @@ private slots:
         p.cancel = &cancel;
         const Design ok = linearDesign(0.1, shapedPsd(0.05), 60);
         const Model mo = Model::build(ok);
-        QCOMPARE(QString::fromStdString(timeComfort(mo, analyzeStatics(mo), Weighting::Wk, p).status),
-                 QString("cancelled"));
+        QCOMPARE(timeComfort(mo, analyzeStatics(mo), Weighting::Wk, p).status, Status::Cancelled);
 
         Design none = ok;
         none.excitation.random.reset();
         const Model mn = Model::build(none);
-        QCOMPARE(QString::fromStdString(linearComfort(mn, analyzeStatics(mn), Weighting::Wk).status),
-                 QString("no random excitation"));
+        QCOMPARE(linearComfort(mn, analyzeStatics(mn), Weighting::Wk).status, Status::NoRandomExcitation);
 
         auto path = [](const RandomExcitation& r) {
             try {

@@ -1,6 +1,8 @@
 // Stepped-sine transmissibility and free response against independent results: the linear
 // closed form, the fold of the single-harmonic balance of a Duffing isolator, the pendulum
 // period and the logarithmic decrement; plus cancellation and escape.
+#include "support/Designs.h"
+#include "support/StatusCompare.h"
 #include "analysis/Dynamics.hpp"
 #include "analysis/Period.hpp"
 
@@ -37,13 +39,7 @@ double closedForm(double r, double zeta) {
 
 // m = 10 kg on k = 4000 N/m, vertical, ζ = 0.1.
 Design linearDesign(double zeta = 0.1) {
-    Design d;
-    d.payload.mass = 10;
-    ElementData s = defaultElement("linear_spring");
-    s.numbers["stiffness"] = 4000;
-    d.original.push_back(s);
-    d.viscousDamping = 2 * zeta * std::sqrt(4000.0 * 10);
-    d.range = {-0.05, 0.05};
+    Design d = test::linearSpringMass(zeta);
     d.excitation = {0.001, 0.1, 100.0, 40};
     return d;
 }
@@ -105,7 +101,7 @@ private slots:
         for (int i = 0; i <= 30; ++i)
             o.frequenciesHz.push_back(fn * std::pow(10.0, -1 + 2.0 * i / 30));
         const FrfResult r = computeFrf(m, st, o);
-        QCOMPARE(QString::fromStdString(r.status), QString("ok"));
+        QCOMPARE(r.status, Status::Ok);
         QVERIFY(r.hasUp && r.hasDown);
         QCOMPARE(int(r.up.frequencyHz.size()), 31);
         QCOMPARE(int(r.down.frequencyHz.size()), 31);
@@ -136,7 +132,7 @@ private slots:
         const FrfResult r = timeFrf(m, st, o);
         const double secs =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        QCOMPARE(QString::fromStdString(r.status), QString("ok"));
+        QCOMPARE(r.status, Status::Ok);
         const double foldHz = hbFoldOmega() * 1.0; // fn = 1 Hz
         QVERIFY(r.summary.jumpDownHz && r.summary.jumpUpHz);
         qInfo("HB fold %.6f Hz, jump_down %.6f Hz, jump_up %.6f Hz, peak %.4f at %.4f Hz (%.2f s)",
@@ -173,7 +169,7 @@ private slots:
         t.join();
         const double ms = std::chrono::duration<double, std::milli>(done - set).count();
         qInfo("returned %.2f ms after cancel", ms);
-        QCOMPARE(QString::fromStdString(r.status), QString("cancelled"));
+        QCOMPARE(r.status, Status::Cancelled);
         QVERIFY(ms < 50);
     }
 
@@ -201,10 +197,10 @@ private slots:
         o.method = FrfMethod::Time;
         // Also through the real static analysis: its well bounds must give the same verdict.
         const FrfResult viaStatics = timeFrf(m, analyzeStatics(m), o);
-        QCOMPARE(QString::fromStdString(viaStatics.status), QString("escaped"));
+        QCOMPARE(viaStatics.status, Status::Escaped);
         const FrfResult r = timeFrf(m, st, o);
-        qInfo("%s: %s", r.status.c_str(), r.reason.c_str());
-        QCOMPARE(QString::fromStdString(r.status), QString("escaped"));
+        qInfo("%s: %s", statusText(r.status), r.reason.c_str());
+        QCOMPARE(r.status, Status::Escaped);
         QVERIFY(r.reason.find("escaped the well at") == 0);
         for (const FrfBranch* b : {&r.up, &r.down}) {
             QCOMPARE(b->frequencyHz.size(), b->transmissibility.size());
@@ -220,9 +216,9 @@ private slots:
         FrfOptions o;
         o.method = FrfMethod::Time;
         const FrfResult r = computeFrf(m, s, o);
-        QCOMPARE(QString::fromStdString(r.status), QString("unstable"));
+        QCOMPARE(r.status, Status::Unstable);
         QCOMPARE(QString::fromStdString(r.reason), QString("no stable equilibrium in range"));
-        QCOMPARE(QString::fromStdString(freeResponse(m, s, 0.01).status), QString("unstable"));
+        QCOMPARE(freeResponse(m, s, 0.01).status, Status::Unstable);
     }
 
     void forceExcitationTimeDomainEqualsClosedForm() {
@@ -235,7 +231,7 @@ private slots:
         o.method = FrfMethod::Time;
         o.frequenciesHz = {0.5, 3.18, 10};
         const FrfResult r = computeFrf(m, handStatics(m), o);
-        QCOMPARE(QString::fromStdString(r.status), QString("ok"));
+        QCOMPARE(r.status, Status::Ok);
         const double K = 4000, A = 10, c = d.viscousDamping;
         for (const FrfBranch* b : {&r.up, &r.down})
             for (std::size_t i = 0; i < b->frequencyHz.size(); ++i) {
@@ -264,7 +260,7 @@ private slots:
         const StaticResult st = handStatics(m);
         for (double th0 : {0.2, 1.0, 2.5}) {
             const FreeResponse fr = freeResponse(m, st, th0, 0, 2000);
-            QCOMPARE(QString::fromStdString(fr.status), QString("ok"));
+            QCOMPARE(fr.status, Status::Ok);
             QVERIFY(fr.periodS);
             const double T = 4 * std::sqrt(0.8 / 9.81) * boost::math::ellint_1(std::sin(th0 / 2));
             qInfo("theta0 %.2f: period %.9f, closed form %.9f", th0, *fr.periodS, T);
@@ -288,7 +284,7 @@ private slots:
         const StaticResult st = handStatics(m);
         for (double a : {0.1, 0.6, 0.9}) {
             const FreeResponse fr = freeResponse(m, st, a);
-            QCOMPARE(QString::fromStdString(fr.status), QString("ok"));
+            QCOMPARE(fr.status, Status::Ok);
             QVERIFY(fr.periodS);
             const double T = periodAtAmplitude(m, 0.0, a);
             qInfo("amplitude %.2f: period %.9f, period integral %.9f", a, *fr.periodS, T);
@@ -334,7 +330,7 @@ private slots:
         const StaticResult st = analyzeStatics(m);
         QVERIFY(st.operatingPoint);
         const FreeResponse fr = freeResponse(m, st, 1e-303);
-        QCOMPARE(QString::fromStdString(fr.status), QString("ok"));
+        QCOMPARE(fr.status, Status::Ok);
         QCOMPARE(fr.q.size(), std::size_t(2000));
         for (double q : fr.q)
             QVERIFY(std::abs(q - st.operatingPoint->q) < 1e-12);

@@ -1,4 +1,5 @@
 // Linear FRF against the r, ζ closed form and a brute-force search for the peak.
+#include "support/StatusCompare.h"
 #include "analysis/Dynamics.hpp"
 
 #include <QtTest>
@@ -56,7 +57,7 @@ private slots:
     void matchesClosedForm() {
         const Model m = Model::build(linearDesign());
         const FrfResult r = linearFrf(m, handStatics(m), {});
-        QCOMPARE(QString::fromStdString(r.status), QString("ok"));
+        QCOMPARE(r.status, Status::Ok);
         const double fn = std::sqrt(kStiff / kMass) / (2 * std::numbers::pi);
         const double zeta = kDamp / (2 * std::sqrt(kStiff * kMass));
         QCOMPARE(r.up.frequencyHz.size(), r.up.transmissibility.size());
@@ -101,7 +102,7 @@ private slots:
         StaticResult s;
         s.operatingPointReason = "no stable equilibrium in range";
         const FrfResult r = linearFrf(m, s, {});
-        QCOMPARE(QString::fromStdString(r.status), QString("unstable"));
+        QCOMPARE(r.status, Status::Unstable);
         QCOMPARE(QString::fromStdString(r.reason), QString("no stable equilibrium in range"));
     }
 };

@@ -2,6 +2,7 @@
 // linear closed form (base and force), the one-term frequency–amplitude relation of a Duffing
 // oscillator, the stepped-sine time domain (Duffing, Carrella QZS, an asymmetric well that needs
 // the mean term), Liouville's formula for the monodromy and direct perturbed time integrations.
+#include "support/StatusCompare.h"
 #include "analysis/Dynamics.hpp"
 #include "analysis/HarmonicBalance.hpp"
 #include "model/Catalogue.hpp"
@@ -153,7 +154,7 @@ private slots:
             FrfOptions o;
             o.method = FrfMethod::HarmonicBalance;
             const FrfResult r = computeFrf(m, s, o);
-            QCOMPARE(QString::fromStdString(r.status), QString("ok"));
+            QCOMPARE(r.status, Status::Ok);
             QVERIFY(r.folds.empty());
             QVERIFY(r.up.frequencyHz.size() >= 40);
             QCOMPARE(r.up.frequencyHz.front(), 0.1);
@@ -184,7 +185,7 @@ private slots:
         o.method = FrfMethod::HarmonicBalance;
         o.harmonics = 1;
         const FrfResult r = computeFrf(m, statics(m), o);
-        QCOMPARE(QString::fromStdString(r.status), QString("ok"));
+        QCOMPARE(r.status, Status::Ok);
         const std::vector<double> ref = oneTermFolds();
         QCOMPARE(ref.size(), std::size_t(2));
         QCOMPARE(r.folds.size(), std::size_t(2));
@@ -266,8 +267,8 @@ private slots:
         o.method = FrfMethod::Time;
         o.frequenciesHz.clear();
         const FrfResult td = computeFrf(m, statics(m), o);
-        QCOMPARE(QString::fromStdString(hb.status), QString("ok"));
-        QCOMPARE(QString::fromStdString(td.status), QString("ok"));
+        QCOMPARE(hb.status, Status::Ok);
+        QCOMPARE(td.status, Status::Ok);
         QVERIFY(hb.summary.jumpDownHz && td.summary.jumpDownHz);
         QVERIFY(hb.summary.jumpUpHz && td.summary.jumpUpHz);
         QVERIFY2(rel(*hb.summary.jumpDownHz, *td.summary.jumpDownHz) < 2e-3,
@@ -287,8 +288,8 @@ private slots:
         Design fine = carrella(3000); // dense points: interpolation error well below 1e-3
         const Model mf = Model::build(fine);
         const FrfResult hb = computeFrf(mf, statics(mf), o);
-        QCOMPARE(QString::fromStdString(hb.status), QString("ok"));
-        QCOMPARE(QString::fromStdString(td.status), QString("ok"));
+        QCOMPARE(hb.status, Status::Ok);
+        QCOMPARE(td.status, Status::Ok);
         QVERIFY(hb.summary.jumpDownHz && td.summary.jumpDownHz);
         QVERIFY(hb.summary.jumpUpHz && td.summary.jumpUpHz);
         QVERIFY2(rel(*hb.summary.jumpDownHz, *td.summary.jumpDownHz) < 3e-3,
@@ -341,7 +342,7 @@ private slots:
         FrfOptions o;
         o.method = FrfMethod::HarmonicBalance;
         const HbBranch b = traceHarmonicBalance(m, statics(m), o);
-        QCOMPARE(QString::fromStdString(b.status), QString("ok"));
+        QCOMPARE(b.status, Status::Ok);
         QCOMPARE(b.folds.size(), std::size_t(2));
         // Softening: the branch first turns back where the up sweep jumps up.
         QVERIFY(!b.folds[0].jumpDown && b.folds[1].jumpDown);
@@ -351,7 +352,7 @@ private slots:
         const FrfResult hb = computeFrf(m, statics(m), o);
         o.method = FrfMethod::Time;
         const FrfResult td = computeFrf(m, statics(m), o);
-        QCOMPARE(QString::fromStdString(td.status), QString("ok"));
+        QCOMPARE(td.status, Status::Ok);
         QVERIFY(td.summary.jumpDownHz && td.summary.jumpUpHz);
         QVERIFY2(rel(*hb.summary.jumpDownHz, *td.summary.jumpDownHz) < 3e-3,
                  qPrintable(QString("%1 vs %2").arg(*hb.summary.jumpDownHz).arg(*td.summary.jumpDownHz)));
@@ -371,14 +372,14 @@ private slots:
             last = f;
         };
         const FrfResult r = computeFrf(m, statics(m), o, p);
-        QCOMPARE(QString::fromStdString(r.status), QString("ok"));
+        QCOMPARE(r.status, Status::Ok);
         QVERIFY(monotone);
         QCOMPARE(last, 1.0);
         std::atomic<bool> cancel{true};
         Progress c;
         c.cancel = &cancel;
         const FrfResult rc = computeFrf(m, statics(m), o, c);
-        QCOMPARE(QString::fromStdString(rc.status), QString("cancelled"));
+        QCOMPARE(rc.status, Status::Cancelled);
         for (double t : rc.up.transmissibility)
             QVERIFY(std::isfinite(t));
     }

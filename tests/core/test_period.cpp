@@ -2,7 +2,9 @@
 // (complete elliptic integral, up to 179°), the same pendulum in translation and rotation
 // coordinates (position-dependent inertia), the pure quartic well, an asymmetric polynomial
 // well against RK4.
+#include "support/StatusCompare.h"
 #include "analysis/Period.hpp"
+#include "support/Designs.h"
 
 #include <QtTest>
 
@@ -18,9 +20,7 @@ namespace {
 constexpr double pi = std::numbers::pi;
 constexpr double g0 = 9.81;
 
-double rel(double a, double b) {
-    return std::abs(a - b) / std::abs(b);
-}
+double rel(double a, double b) { return test::relErr(a, b); }
 
 Design pendulum(Coordinate coord, double l) {
     Design d;
@@ -110,7 +110,7 @@ private slots:
         for (double deg : {30.0, 90.0, 150.0, 179.0, 179.9})
             amps.push_back(deg * pi / 180);
         const FrequencyCurve c = fnVsAmplitude(m, s, amps);
-        QCOMPARE(QString::fromStdString(c.status), QString("ok"));
+        QCOMPARE(c.status, Status::Ok);
         for (std::size_t i = 0; i < amps.size(); ++i) {
             const double t = pendulumPeriod(l, amps[i]);
             QVERIFY2(rel(c.points[i].periodS, t) < 1e-9,
@@ -215,7 +215,7 @@ private slots:
         QVERIFY(std::isinf(periodAtAmplitude(m, st.operatingPoint->q, 1.001 * esc)));
         QVERIFY_THROWS_EXCEPTION(std::domain_error, periodAtAmplitude(m, 0.05, 0.0));
         const FrequencyCurve bad = fnVsAmplitude(m, st, {-1.0});
-        QCOMPARE(QString::fromStdString(bad.status), QString("bad_amplitude"));
+        QCOMPARE(bad.status, Status::BadAmplitude);
 
         const std::vector<double> def = defaultAmplitudes(m, st, 40);
         QCOMPARE(def.size(), std::size_t(40));
@@ -226,7 +226,7 @@ private slots:
         const Model m = Model::build(polynomialWell(-100, 0, 0, 1.0));
         const StaticResult s = analyzeStatics(m);
         const FrequencyCurve c = fnVsAmplitude(m, s, {0.01});
-        QVERIFY(c.status != "ok" && !c.reason.empty() && c.points.empty());
+        QVERIFY(c.status != Status::Ok && !c.reason.empty() && c.points.empty());
         QVERIFY(defaultAmplitudes(m, s).empty());
     }
 };

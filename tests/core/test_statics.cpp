@@ -1,6 +1,7 @@
 // Statics against closed forms: driver seat, bistable oblique springs (equilibria and barrier),
 // exact QZS quartic well, tangent root, ideal LaCoste, Taylor coefficients, QZS band.
 #include "analysis/Statics.hpp"
+#include "support/Designs.h"
 
 #include <QtTest>
 
@@ -8,28 +9,11 @@
 #include <numbers>
 
 using namespace isolab;
+using test::driverSeat;
+using test::near;
 
 namespace {
 constexpr double pi = std::numbers::pi;
-
-bool near(double a, double b, double rel, double abs = 0) {
-    return std::abs(a - b) <= rel * std::abs(b) + abs;
-}
-
-Design driverSeat() {
-    Design d;
-    d.payload.mass = 80;
-    d.gravity = 9.81;
-    ElementData s = defaultElement("linear_spring");
-    s.numbers["stiffness"] = 9128;
-    s.balance = {"preload"};
-    d.original.push_back(s);
-    ElementData o = defaultElement("oblique_springs");
-    o.numbers = {{"count", 2}, {"stiffness", 2000}, {"free_length", 0.15}, {"span", 0.0602}};
-    d.added.push_back(o);
-    d.range = {-0.06, 0.06};
-    return d;
-}
 
 Design horizontal(double k) {
     Design d;

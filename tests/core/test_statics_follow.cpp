@@ -2,6 +2,7 @@
 // bistable driver seat the well holding the followed point is the one taken, checked against
 // the roots of F found here by bisection.
 #include "analysis/Statics.hpp"
+#include "support/Designs.h"
 
 #include <QtTest>
 
@@ -12,20 +13,7 @@ using namespace isolab;
 namespace {
 
 /// driver-seat with stiffer oblique springs: q = 0 is a barrier between two symmetric wells.
-Design bistableSeat() {
-    Design d;
-    d.payload.mass = 80;
-    d.gravity = 9.81;
-    ElementData s = defaultElement("linear_spring");
-    s.numbers["stiffness"] = 9128;
-    s.balance = {"preload"};
-    d.original.push_back(s);
-    ElementData o = defaultElement("oblique_springs");
-    o.numbers = {{"count", 2}, {"stiffness", 4000}, {"free_length", 0.15}, {"span", 0.0602}};
-    d.added.push_back(o);
-    d.range = {-0.06, 0.06};
-    return d;
-}
+Design bistableSeat() { return test::driverSeat(4000); }
 
 /// The root of the total force in [a, b] by plain bisection (F changes sign there).
 double root(const Model& m, double a, double b) {

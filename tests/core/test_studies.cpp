@@ -1,6 +1,8 @@
 // Studies against closed forms: a sweep of the driver seat's oblique stiffness, solve for a
 // target fn (stable and across the stability limit), load sensitivity in the three modes.
+#include "support/StatusCompare.h"
 #include "analysis/Studies.hpp"
+#include "support/Designs.h"
 
 #include <QtTest>
 
@@ -11,28 +13,11 @@
 using namespace isolab;
 
 namespace {
+/// driver-seat with c = 60 N·s/m.
+Design driverSeat() { return test::driverSeat(2000, 60); }
+double rel(double a, double b) { return test::relErr(a, b); }
 constexpr double pi = std::numbers::pi;
 constexpr double g0 = 9.81;
-
-double rel(double a, double b) {
-    return std::abs(a - b) / std::abs(b);
-}
-
-Design driverSeat() {
-    Design d;
-    d.payload.mass = 80;
-    d.gravity = g0;
-    ElementData s = defaultElement("linear_spring");
-    s.numbers["stiffness"] = 9128;
-    s.balance = {"preload"};
-    d.original.push_back(s);
-    ElementData o = defaultElement("oblique_springs");
-    o.numbers = {{"count", 2}, {"stiffness", 2000}, {"free_length", 0.15}, {"span", 0.0602}};
-    d.added.push_back(o);
-    d.viscousDamping = 60;
-    d.range = {-0.06, 0.06};
-    return d;
-}
 
 double seatFn(double ko, double mass = 80) {
     return std::sqrt((9128 + 2 * ko * (1 - 0.15 / 0.0602)) / mass) / (2 * pi);
@@ -45,7 +30,7 @@ private slots:
     void sweep_obliqueStiffness() {
         const SweepResult r =
             sweepParameter(driverSeat(), "added[0].stiffness", 1000, 5000, 5, true);
-        QCOMPARE(QString::fromStdString(r.status), QString("ok"));
+        QCOMPARE(r.status, Status::Ok);
         QCOMPARE(r.points.size(), std::size_t(5));
         for (const auto& p : r.points) {
             const double k = 9128 + 2 * p.value * (1 - 0.15 / 0.0602);
@@ -76,7 +61,7 @@ private slots:
         pr.cancel = &stop;
         const SweepResult r =
             sweepParameter(driverSeat(), "added[0].stiffness", 1, 2, 10, false, pr);
-        QCOMPARE(QString::fromStdString(r.status), QString("cancelled"));
+        QCOMPARE(r.status, Status::Cancelled);
         QVERIFY(r.points.empty());
         int calls = 0;
         Progress count;

@@ -3,6 +3,7 @@
 // never crashes, never hangs, stays within a memory limit; a 50 MB file is refused by size.
 // The loader itself throws only ProjectFileError. tests/data/malformed/roundtrip holds files the
 // fuzzer found that are valid but did not survive a save: they must now round-trip.
+#include "support/IsolabRun.h"
 #include "ProjectFile.h"
 
 #include <QDir>
@@ -28,42 +29,20 @@ namespace {
 const QString kMalformed = QStringLiteral(ISOLAB_TEST_DATA "/malformed");
 constexpr int kTimeoutMs = 30000;
 
-struct Run {
-    int exitCode = -1;
-    bool crashed = false;
-    bool timedOut = false;
-    QString out;
-    QString err;
-};
+using Run = test::IsolabRun;
 
 /// Runs the isolab binary with an address-space limit (not under ASan: its shadow memory needs
 /// terabytes of address space).
 Run runIsolab(const QStringList& args, rlim_t addressSpaceBytes = rlim_t(1) << 30) {
-    QProcess p;
 #ifndef ISOLAB_UNDER_ASAN
-    p.setChildProcessModifier([addressSpaceBytes] {
+    return test::runIsolab(args, kTimeoutMs, [addressSpaceBytes] {
         const rlimit lim{addressSpaceBytes, addressSpaceBytes};
         setrlimit(RLIMIT_AS, &lim);
     });
 #else
     Q_UNUSED(addressSpaceBytes);
+    return test::runIsolab(args, kTimeoutMs);
 #endif
-    p.start(QStringLiteral(ISOLAB_EXE), args);
-    Run r;
-    if (!p.waitForStarted(kTimeoutMs)) {
-        r.crashed = true;
-        return r;
-    }
-    if (!p.waitForFinished(kTimeoutMs)) {
-        r.timedOut = true;
-        p.kill();
-        p.waitForFinished(5000);
-    }
-    r.crashed = p.exitStatus() == QProcess::CrashExit && !r.timedOut;
-    r.exitCode = p.exitCode();
-    r.out = QString::fromUtf8(p.readAllStandardOutput());
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
 }
 
 /// EXPECTED.tsv: file name, TAB, a text the message must contain.
@@ -115,7 +94,7 @@ private slots:
         const Run r = runIsolab({"validate", kMalformed + "/" + file});
         QVERIFY2(!r.timedOut, "hang");
         QVERIFY2(!r.crashed, qPrintable("crash: " + r.err.left(2000)));
-        QCOMPARE(r.exitCode, 2);
+        QCOMPARE(r.code, 2);
         QVERIFY2(r.out.isEmpty(), qPrintable(r.out));
         const QString msg = r.err.trimmed();
         QVERIFY2(!msg.isEmpty(), "no message");
@@ -157,7 +136,7 @@ private slots:
         t.start();
         const Run r = runIsolab({"validate", path}, rlim_t(512) << 20);
         QVERIFY2(!r.timedOut && !r.crashed, qPrintable(r.err.left(2000)));
-        QCOMPARE(r.exitCode, 2);
+        QCOMPARE(r.code, 2);
         const QString msg = r.err.trimmed();
         QVERIFY2(!msg.contains('\n'), qPrintable(msg));
         QVERIFY2(msg.contains("huge.isolab") && msg.contains("16 MiB limit"), qPrintable(msg));

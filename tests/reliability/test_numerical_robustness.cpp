@@ -1,6 +1,7 @@
 // Numerical robustness (issue 10): awkward designs through every analysis sub-command of the
 // real binary. Each run ends (timeout), does not crash, exits 0/1/2 with a clear status, and
 // never prints NaN or infinity as a result.
+#include "support/IsolabRun.h"
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -94,37 +95,9 @@ const Case kCases[] = {
     {"escape", kEscape, "9128", "80", "1", "0.5,1,2", "0.059"},
 };
 
-struct Run {
-    int exitCode = -1;
-    bool crashed = false;
-    bool timedOut = false;
-    QString out;
-    QString err;
-    qint64 ms = 0;
-};
+using Run = isolab::test::IsolabRun;
 
-Run run(const QStringList& args) {
-    QProcess p;
-    QElapsedTimer t;
-    t.start();
-    p.start(QStringLiteral(ISOLAB_EXE), args);
-    Run r;
-    if (!p.waitForStarted(30000)) {
-        r.crashed = true;
-        return r;
-    }
-    if (!p.waitForFinished(kTimeoutMs)) {
-        r.timedOut = true;
-        p.kill();
-        p.waitForFinished(5000);
-    }
-    r.crashed = !r.timedOut && p.exitStatus() == QProcess::CrashExit;
-    r.exitCode = p.exitCode();
-    r.out = QString::fromUtf8(p.readAllStandardOutput());
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    r.ms = t.elapsed();
-    return r;
-}
+Run run(const QStringList& args) { return isolab::test::runIsolab(args, kTimeoutMs); }
 
 } // namespace
 
@@ -176,31 +149,31 @@ private slots:
         QFETCH(QStringList, args);
         const Run r = run(args);
         const QString all = r.out + r.err;
-        qInfo("exit %d in %lld ms: %s", r.exitCode, r.ms,
+        qInfo("exit %d in %lld ms: %s", r.code, r.ms,
               qPrintable(r.err.trimmed().left(300).replace('\n', " | ")));
         QVERIFY2(!r.timedOut, "hang");
         QVERIFY2(!r.crashed, qPrintable("crash: " + r.err.right(3000)));
-        QVERIFY2(r.exitCode >= 0 && r.exitCode <= 2, qPrintable(QString::number(r.exitCode)));
+        QVERIFY2(r.code >= 0 && r.code <= 2, qPrintable(QString::number(r.code)));
         static const QRegularExpression bad(
             QStringLiteral(R"((?<![A-Za-z])(nan|-?inf|infinity)(?![A-Za-z]))"),
             QRegularExpression::CaseInsensitiveOption);
         const auto m = bad.match(all);
         QVERIFY2(!m.hasMatch(), qPrintable("prints " + m.captured(0) + ":\n" + all.left(3000)));
-        if (r.exitCode != 0)
+        if (r.code != 0)
             QVERIFY2(!r.err.trimmed().isEmpty(), "a failure without a message on stderr");
-        if (args.contains("--json") && r.exitCode != 2) {
+        if (args.contains("--json") && r.code != 2) {
             QJsonParseError e;
             const QJsonDocument d = QJsonDocument::fromJson(r.out.toUtf8(), &e);
             QVERIFY2(e.error == QJsonParseError::NoError, qPrintable(e.errorString() + ": " + r.out.left(500)));
             if (d.isObject() && d.object().contains("status")) {
                 const QString status = d.object().value("status").toString();
                 QVERIFY2(!status.isEmpty(), qPrintable(r.out.left(500)));
-                if (r.exitCode == 1)
+                if (r.code == 1)
                     QVERIFY2(status != "ok" && !d.object().value("reason").toString().isEmpty(),
                              qPrintable(r.out.left(500)));
             }
         }
-        if (r.exitCode == 2)
+        if (r.code == 2)
             QVERIFY2(!r.err.trimmed().contains('\n'), qPrintable(r.err));
     }
 };

@@ -1,0 +1,63 @@
+#pragma once
+// Designs the core tests and benchmarks share, built once in code (the core tests and the
+// benchmarks link the core only, so they cannot read the example files), and the tolerance
+// helpers they compare with.
+#include "model/Catalogue.hpp"
+#include "model/Design.hpp"
+
+#include <cmath>
+
+namespace isolab::test {
+
+/// resources/examples/driver-seat.isolab: 80 kg on a 9128 N/m spring whose preload is
+/// "balance", two oblique springs (free length 0.15 m, span 0.0602 m) of `obliqueStiffness`
+/// each, range ±0.06 m. 2000 N/m lowers fn from 1.7 to 1.0 Hz; 4000 N/m makes q = 0 a barrier
+/// between two symmetric wells.
+inline Design driverSeat(double obliqueStiffness = 2000, double damping = 0) {
+    Design d;
+    d.payload.mass = 80;
+    d.gravity = 9.81;
+    ElementData s = defaultElement("linear_spring");
+    s.numbers["stiffness"] = 9128;
+    s.balance = {"preload"};
+    d.original.push_back(s);
+    ElementData o = defaultElement("oblique_springs");
+    o.numbers = {{"count", 2}, {"stiffness", obliqueStiffness}, {"free_length", 0.15}, {"span", 0.0602}};
+    d.added.push_back(o);
+    d.viscousDamping = damping;
+    d.range = {-0.06, 0.06};
+    return d;
+}
+
+/// driverSeat() with a pair of magnets (moment_fixed 0.1, gap 0.2) added: three elements.
+inline Design driverSeatWithMagnets() {
+    Design d = driverSeat();
+    ElementData m = defaultElement("magnets");
+    m.numbers["moment_fixed"] = 0.1;
+    m.numbers["gap"] = 0.2;
+    d.added.push_back(m);
+    return d;
+}
+
+/// 10 kg on a 4000 N/m spring (fn = √(k/m)/2π = 3.183 Hz), vertical, damping ratio ζ,
+/// range ±0.05 m: the linear design of closed-form checks.
+inline Design linearSpringMass(double zeta) {
+    Design d;
+    d.payload.mass = 10;
+    ElementData s = defaultElement("linear_spring");
+    s.numbers["stiffness"] = 4000;
+    d.original.push_back(s);
+    d.viscousDamping = 2 * zeta * std::sqrt(4000.0 * 10);
+    d.range = {-0.05, 0.05};
+    return d;
+}
+
+/// |a − b| / |b|.
+inline double relErr(double a, double b) { return std::abs(a - b) / std::abs(b); }
+
+/// |a − b| within `rel` of |b| plus `abs`.
+inline bool near(double a, double b, double rel, double abs = 0) {
+    return std::abs(a - b) <= rel * std::abs(b) + abs;
+}
+
+} // namespace isolab::test
