@@ -30,10 +30,10 @@ std::vector<double> logGrid(const Design& d, int n) {
 /// "combined: free response: STATUS (reason)" when a run did not end "ok".
 template <class Run>
 void noteStatus(QStringList& notes, const QString& who, const QString& what, const Run& r) {
-    if (r.status == "ok")
+    if (r.status == Status::Ok)
         return;
     notes << QStringLiteral("%1: %2: %3%4")
-                 .arg(who, what, QString::fromStdString(r.status),
+                 .arg(who, what, QString::fromUtf8(statusSentence(r.status)),
                       r.reason.empty() ? QString()
                                        : QStringLiteral(" (%1)").arg(QString::fromStdString(r.reason)));
 }
