@@ -17,6 +17,7 @@
 // division by m(1 − m) is harmless), invert Δ(m) as a jet by Newton on jets, compose P with
 // it and integrate once: U's coefficients come from F's, so F = −nP holds to the last digit.
 #include "elements/Elements.hpp"
+#include "elements/ParamValues.hpp"
 
 #include <boost/math/special_functions/ellint_1.hpp>
 #include <boost/math/special_functions/ellint_2.hpp>
@@ -196,15 +197,15 @@ private:
 } // namespace
 
 ElementPtr makeEulerSpring(const ElementData& e, const ElementContext&, const std::string& path) {
-    const double l = e.number("length");
-    const double delta0 = e.number("precompression", 0.01);
+    const ParamValues p(e);
+    const double l = p["length"];
+    const double delta0 = p["precompression"];
     const double maxDelta = l * shorteningRatio(kMaxM);
     if (!(delta0 < maxDelta))
         throw DesignError(path + ".precompression",
                           "must stay below about 2·length (" + fmt(maxDelta) +
                               " m, the column folded flat), got " + fmt(delta0));
-    return std::make_shared<EulerSpring>(static_cast<int>(e.number("count", 1)), l,
-                                         e.number("flexural_rigidity"), delta0);
+    return std::make_shared<EulerSpring>(p.integer("count"), l, p["flexural_rigidity"], delta0);
 }
 
 } // namespace isolab::elements

@@ -2,6 +2,7 @@
 // stiffness follow exactly from jets. Constants are chosen so that U(0) = 0 where that is cheap,
 // which keeps the three potentials of the editor comparable.
 #include "elements/Elements.hpp"
+#include "elements/ParamValues.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -145,38 +146,40 @@ private:
 } // namespace
 
 ElementPtr makeLinearSpring(const ElementData& e, const ElementContext&, const std::string&) {
-    return std::make_shared<LinearSpring>(e.number("stiffness"), e.number("preload"));
+    const ParamValues p(e);
+    return std::make_shared<LinearSpring>(p["stiffness"], p["preload"]);
 }
 
 ElementPtr makeObliqueSprings(const ElementData& e, const ElementContext&, const std::string&) {
-    return std::make_shared<ObliqueSprings>(static_cast<int>(e.number("count", 2)),
-                                            e.number("stiffness"), e.number("free_length"),
-                                            e.number("span"));
+    const ParamValues p(e);
+    return std::make_shared<ObliqueSprings>(p.integer("count"), p["stiffness"], p["free_length"],
+                                            p["span"]);
 }
 
 ElementPtr makePendulum(const ElementData& e, const ElementContext& ctx, const std::string&) {
+    const ParamValues p(e);
     const bool rot = ctx.coordinate == Coordinate::Rotation;
-    return std::make_shared<Pendulum>(+1.0, ctx.mass, ctx.gravity, e.number("length"), rot, 0.0);
+    return std::make_shared<Pendulum>(+1.0, ctx.mass, ctx.gravity, p["length"], rot, 0.0);
 }
 
 ElementPtr makeInvertedPendulum(const ElementData& e, const ElementContext& ctx,
                                 const std::string&) {
+    const ParamValues p(e);
     const bool rot = ctx.coordinate == Coordinate::Rotation;
-    const double mp = e.number("mass");
-    return std::make_shared<Pendulum>(-1.0, mp, ctx.gravity, e.number("length"), rot, mp);
+    const double mp = p["mass"];
+    return std::make_shared<Pendulum>(-1.0, mp, ctx.gravity, p["length"], rot, mp);
 }
 
 ElementPtr makeAirSpring(const ElementData& e, const ElementContext&, const std::string&) {
-    return std::make_shared<AirSpring>(e.number("area"), e.number("volume"), e.number("pressure"),
-                                       e.number("ambient", 101325.0),
-                                       e.number("polytropic", 1.4));
+    const ParamValues p(e);
+    return std::make_shared<AirSpring>(p["area"], p["volume"], p["pressure"], p["ambient"],
+                                       p["polytropic"]);
 }
 
 ElementPtr makeMagnets(const ElementData& e, const ElementContext&, const std::string&) {
-    const double c = kMu0 * e.number("moment_payload") * e.number("moment_fixed") /
-                     (2.0 * std::numbers::pi);
-    return std::make_shared<Magnets>(c, e.number("gap"), e.choice("arrangement", "attract") ==
-                                                             "attract");
+    const ParamValues p(e);
+    const double c = kMu0 * p["moment_payload"] * p["moment_fixed"] / (2.0 * std::numbers::pi);
+    return std::make_shared<Magnets>(c, p["gap"], p.choice("arrangement") == "attract");
 }
 
 ElementPtr makeZeroLengthSpring(const ElementData& e, const ElementContext& ctx,
@@ -185,14 +188,14 @@ ElementPtr makeZeroLengthSpring(const ElementData& e, const ElementContext& ctx,
         throw DesignError(path + ".type",
                           "zero_length_spring needs payload.coordinate \"rotation\" (q is the "
                           "boom angle)");
-    return std::make_shared<ZeroLengthSpring>(e.number("stiffness"), e.number("free_length"),
-                                              e.number("anchor_radius"), e.number("anchor_tilt"),
-                                              e.number("attach_radius"));
+    const ParamValues p(e);
+    return std::make_shared<ZeroLengthSpring>(p["stiffness"], p["free_length"], p["anchor_radius"],
+                                              p["anchor_tilt"], p["attach_radius"]);
 }
 
 ElementPtr makePolynomial(const ElementData& e, const ElementContext&, const std::string&) {
-    return std::make_shared<Polynomial>(e.number("k1"), e.number("k2"), e.number("k3"),
-                                        e.number("k5"));
+    const ParamValues p(e);
+    return std::make_shared<Polynomial>(p["k1"], p["k2"], p["k3"], p["k5"]);
 }
 
 } // namespace isolab::elements

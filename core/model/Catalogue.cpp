@@ -51,6 +51,10 @@ ParamSpec opt(ParamSpec p) {
     p.optional = true;
     return p;
 }
+ParamSpec newValue(ParamSpec p, double v) {
+    p.newValue = v;
+    return p;
+}
 ParamSpec handle(ParamSpec p, HandleAxis a) {
     p.handle = a;
     return p;
@@ -226,7 +230,10 @@ std::vector<ElementType> buildCatalogue() {
                  "element; k1 = 0 with k3 > 0 a pure quartic well, whose natural frequency falls "
                  "to zero with the amplitude.",
                  Role::Either,
-                 {opt(P("k1", "k1", "N/m", Coefficient, 1000, Any, "Linear stiffness")),
+                 // An omitted coefficient is 0 (the term is absent); a new element starts as
+                 // a 1000 N/m spring so that it does something visible.
+                 {newValue(opt(P("k1", "k1", "N/m", Coefficient, 0, Any, "Linear stiffness")),
+                           1000),
                   opt(P("k2", "k2", "N/m²", Coefficient, 0, Any, "Quadratic force coefficient")),
                   opt(P("k3", "k3", "N/m³", Coefficient, 0, Any, "Cubic force coefficient")),
                   opt(P("k5", "k5", "N/m⁵", Coefficient, 0, Any, "Quintic force coefficient"))},
@@ -322,7 +329,7 @@ ElementData defaultElement(std::string_view type) {
     if (!t)
         return e;
     for (const auto& p : t->params)
-        e.numbers[p.key] = p.defaultValue;
+        e.numbers[p.key] = p.initialValue();
     for (const auto& c : t->choices)
         e.choices[c.key] = c.defaultValue;
     if (type == "linear_spring")
@@ -347,6 +354,20 @@ ElementData defaultElement(std::string_view type) {
         }
     }
     return e;
+}
+
+ElementData withDefaults(const ElementData& e) {
+    ElementData out = e;
+    if (const ElementType* t = findElementType(e.type)) {
+        for (const auto& p : t->params)
+            if (p.optional && !e.balance.count(p.key))
+                out.numbers.try_emplace(p.key, p.defaultValue);
+        for (const auto& c : t->choices)
+            out.choices.try_emplace(c.key, c.defaultValue);
+    }
+    for (auto& c : out.children)
+        c = withDefaults(c);
+    return out;
 }
 
 void validateElementData(const ElementData& e, const std::string& path) {
@@ -420,7 +441,7 @@ ElementPtr makeElement(const ElementData& e, const ElementContext& ctx, const st
     if (!e.balance.empty())
         throw DesignError(path + "." + *e.balance.begin(),
                           "\"balance\" must be resolved before the element is built");
-    return findElementType(e.type)->make(e, ctx, path);
+    return findElementType(e.type)->make(withDefaults(e), ctx, path);
 }
 
 } // namespace isolab

@@ -8,6 +8,7 @@
 #include "model/Element.hpp"
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -39,7 +40,13 @@ struct ParamSpec {
     std::string label;
     std::string unit; ///< SI unit as text, translation coordinate
     Quantity quantity = Quantity::Dimensionless;
+    /// What the parameter is when a file omits it (optional parameters): makeElement fills it
+    /// in before the factory runs, and the panel and the report show it, so all three agree.
+    /// For a required parameter, the value a new element starts with.
     double defaultValue = 0.0;
+    /// The value a new element (palette, defaultElement) starts with where it differs from
+    /// defaultValue: an omitted polynomial coefficient is 0, a new polynomial has k1 = 1000 N/m.
+    std::optional<double> newValue = std::nullopt;
     Bound bound = Bound::Any;
     bool logScale = false;      ///< spans decades: log slider
     bool balanceAllowed = false;///< may be given as "balance"
@@ -47,6 +54,9 @@ struct ParamSpec {
     bool optional = false;      ///< may be omitted (defaultValue used)
     HandleAxis handle = HandleAxis::None;
     std::string tooltip;
+
+    /// The value a new element starts with: newValue if given, else defaultValue.
+    double initialValue() const { return newValue.value_or(defaultValue); }
 };
 
 struct ChoiceSpec {
@@ -97,11 +107,16 @@ const ElementType* findElementType(std::string_view type);
 /// An element of the given type with its default parameters (for the GUI palette and tests).
 ElementData defaultElement(std::string_view type);
 
+/// `e` (and its children) with every omitted optional parameter and choice set to its table
+/// default: what the element means physically. Unknown types are returned unchanged.
+ElementData withDefaults(const ElementData& e);
+
 /// Checks an element's parameters against its table: presence, bounds, finiteness, choices.
 /// Throws DesignError naming `path.key`.
 void validateElementData(const ElementData& e, const std::string& path);
 
-/// Builds an element (validated) or throws DesignError.
+/// Builds an element (validated, omitted optional values filled by withDefaults) or throws
+/// DesignError.
 ElementPtr makeElement(const ElementData& e, const ElementContext& ctx, const std::string& path);
 
 } // namespace isolab

@@ -70,7 +70,7 @@ std::string notes(const ParamSpec& p) {
 std::string jsonExample(const ElementType& t) {
     std::string s = "{\"type\": \"" + t.type + "\"";
     for (const auto& p : t.params)
-        s += ", \"" + p.key + "\": " + number(p.defaultValue);
+        s += ", \"" + p.key + "\": " + number(p.initialValue());
     for (const auto& c : t.choices)
         s += ", \"" + c.key + "\": \"" + c.defaultValue + "\"";
     return s + "}";
