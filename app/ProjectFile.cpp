@@ -264,7 +264,7 @@ void writeElementFull(QByteArray& out, const ElementData& e) {
     for (const auto& [k, v] : e.choices)
         if (!choicesWritten.count(k))
             w.string(k, v);
-    if ((t && t->hasChildren) || !e.children.empty()) {
+    if ((t && t->extra == ElementExtra::Children) || !e.children.empty()) {
         w.key("elements");
         out += '[';
         for (std::size_t i = 0; i < e.children.size(); ++i) {
@@ -274,7 +274,7 @@ void writeElementFull(QByteArray& out, const ElementData& e) {
         }
         out += ']';
     }
-    if ((t && t->hasExpression) || !e.expression.empty()) {
+    if ((t && t->extra == ElementExtra::Expression) || !e.expression.empty()) {
         w.string("energy", e.expression);
         w.key("constants");
         ObjectWriter cw(out);
@@ -282,7 +282,7 @@ void writeElementFull(QByteArray& out, const ElementData& e) {
             cw.number(k, v);
         cw.close();
     }
-    if ((t && t->hasTable) || !e.points.empty() || !e.pointsFile.empty()) {
+    if ((t && t->extra == ElementExtra::Table) || !e.points.empty() || !e.pointsFile.empty()) {
         w.key("points");
         if (!e.pointsFile.empty()) {
             appendString(out, e.pointsFile);
@@ -541,13 +541,13 @@ ElementData Reader::element(const QJsonValue& v, const QString& path) {
             values << q(x);
         e.choices[c.key] = s(choice(o.value(key), join(path, key), values));
     }
-    if (t->hasChildren) {
+    if (t->extra == ElementExtra::Children) {
         known << "elements";
         if (!o.contains("elements"))
             fail(join(path, "elements"), "missing: a series chain lists its two elements");
         e.children = elementList(o.value("elements"), join(path, "elements"));
     }
-    if (t->hasExpression) {
+    if (t->extra == ElementExtra::Expression) {
         known << "energy" << "constants";
         if (!o.contains("energy"))
             fail(join(path, "energy"), "missing: the energy U(q) as a formula in q");
@@ -564,7 +564,7 @@ ElementData Reader::element(const QJsonValue& v, const QString& path) {
             }
         }
     }
-    if (t->hasTable) {
+    if (t->extra == ElementExtra::Table) {
         known << "points";
         if (!o.contains("points"))
             fail(join(path, "points"),

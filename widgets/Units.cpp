@@ -34,6 +34,8 @@ DisplayUnit forQuantity(Quantity q, Coordinate c) {
                                          : DisplayUnit{QStringLiteral("N"), 1.0};
     case Quantity::Stiffness:
         return forStiffness(c);
+    case Quantity::SpringRate:
+        return forStiffness(Coordinate::Translation);
     case Quantity::Pressure:
         return {QStringLiteral("kPa"), 1e-3};
     case Quantity::Area:

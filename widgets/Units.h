@@ -13,7 +13,8 @@ struct DisplayUnit {
     double factor = 1;  ///< display value = SI value × factor
 };
 
-/// Display unit of a parameter quantity (rotation coordinates change stiffness and force).
+/// Display unit of a parameter quantity (a rotation coordinate changes the generalized force and
+/// stiffness; a SpringRate stays N/mm).
 DisplayUnit forQuantity(Quantity q, Coordinate c);
 /// Display unit of the coordinate q itself: mm for translation, degrees for rotation.
 DisplayUnit forCoordinate(Coordinate c);

@@ -52,9 +52,9 @@ QJsonObject typeJson(const ElementType& t) {
                                    {"default", q(c.defaultValue)}});
     }
     o["choices"] = choices;
-    o["has_children"] = t.hasChildren;
-    o["has_expression"] = t.hasExpression;
-    o["has_table"] = t.hasTable;
+    o["has_children"] = t.extra == ElementExtra::Children;
+    o["has_expression"] = t.extra == ElementExtra::Expression;
+    o["has_table"] = t.extra == ElementExtra::Table;
     return o;
 }
 

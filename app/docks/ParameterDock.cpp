@@ -422,7 +422,7 @@ void ParameterDock::addElementRows(const ElementData& e, const QString& path, Co
                           refreshValues();
                   });
     }
-    if (t->hasExpression) {
+    if (t->extra == ElementExtra::Expression) {
         const bool added = path.startsWith("added");
         const int i = path.section('[', 1).section(']', 0, 0).toInt();
         addText(tr("Energy U(q)"), QString::fromStdString(e.expression),
@@ -437,7 +437,7 @@ void ParameterDock::addElementRows(const ElementData& e, const QString& path, Co
                       QString::fromStdString(name), {}, false, Bound::Any, tr("Named constant"),
                       false);
     }
-    if (t->hasTable) {
+    if (t->extra == ElementExtra::Table) {
         auto* w = new QWidget(m_body);
         auto* h = new QHBoxLayout(w);
         h->setContentsMargins(0, 0, 0, 0);

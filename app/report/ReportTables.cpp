@@ -80,14 +80,14 @@ void elementRows(const ElementData& e, const ElementData& solved, const QString&
     if (e.center != 0.0)
         rows << QStringLiteral("<tr><td>%1</td><td>Centre</td><td class=\"num\">%2</td></tr>")
                     .arg(pad, fmt(e.center, units::forCoordinate(c)));
-    if (t->hasExpression) {
+    if (t->extra == ElementExtra::Expression) {
         rows << QStringLiteral("<tr><td>%1</td><td>Energy U(q)</td><td class=\"num\">%2</td></tr>")
                     .arg(pad, esc(e.expression));
         for (const auto& [k, v] : e.constants)
             rows << QStringLiteral("<tr><td>%1</td><td>Constant %2</td><td class=\"num\">%3</td></tr>")
                         .arg(pad, esc(k), QString::number(v, 'g', 6));
     }
-    if (t->hasTable) {
+    if (t->extra == ElementExtra::Table) {
         QString src = e.pointsFile.empty() ? QStringLiteral("in the file")
                                            : QStringLiteral("from %1").arg(esc(e.pointsFile));
         QString span;
@@ -98,7 +98,7 @@ void elementRows(const ElementData& e, const ElementData& solved, const QString&
         rows << QStringLiteral("<tr><td>%1</td><td>Force table</td><td class=\"num\">%2 points %3%4</td></tr>")
                     .arg(pad).arg(e.points.size()).arg(src, span);
     }
-    if (t->hasChildren)
+    if (t->extra == ElementExtra::Children)
         for (std::size_t i = 0; i < e.children.size(); ++i)
             elementRows(e.children[i], i < solved.children.size() ? solved.children[i] : e.children[i],
                         i == 0 ? QStringLiteral("a: ") : QStringLiteral("b: "), pad, c, rows);

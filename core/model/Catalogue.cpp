@@ -80,7 +80,7 @@ std::vector<ElementType> buildCatalogue() {
                   opt(balance(P("preload", "Preload", "N", Force, 0, Any,
                                 "Force on the payload along +q at q = 0; \"balance\" solves it so "
                                 "the operating point is an equilibrium")))},
-                 {}, false, false, false, makeLinearSpring});
+                 {}, ElementExtra::None, makeLinearSpring});
 
     c.push_back(
         {"oblique_springs", "Oblique springs",
@@ -93,7 +93,7 @@ std::vector<ElementType> buildCatalogue() {
          "three-spring quasi-zero-stiffness isolator, which hardens at larger amplitudes.",
          Role::Added,
          {integer(opt(P("count", "Count", "", Count, 2, AtLeastOne, "Number of oblique springs"))),
-          handle(logScale(P("stiffness", "Stiffness", "N/m", Stiffness, 2000, Positive,
+          handle(logScale(P("stiffness", "Stiffness", "N/m", SpringRate, 2000, Positive,
                             "Rate of each oblique spring")),
                  HandleAxis::Vertical),
           P("free_length", "Free length", "m", Length, 0.15, Positive,
@@ -102,7 +102,7 @@ std::vector<ElementType> buildCatalogue() {
                    "Spring length at q = 0 (springs perpendicular to q); span < free length "
                    "gives negative stiffness"),
                  HandleAxis::Horizontal)},
-         {}, false, false, false, makeObliqueSprings});
+         {}, ElementExtra::None, makeObliqueSprings});
 
     c.push_back({"pendulum", "Pendulum",
                  "Payload hanging on a pendulum of length l (horizontal isolation)",
@@ -117,7 +117,7 @@ std::vector<ElementType> buildCatalogue() {
                  "on the mass.",
                  Role::Original,
                  {P("length", "Length", "m", Length, 1.0, Positive, "Pendulum length l")},
-                 {}, false, false, false, makePendulum});
+                 {}, ElementExtra::None, makePendulum});
 
     c.push_back({"inverted_pendulum", "Inverted pendulum",
                  "Mass on an inverted pendulum: concave potential −mp g (l − √(l² − q²))",
@@ -134,7 +134,7 @@ std::vector<ElementType> buildCatalogue() {
                   handle(P("length", "Length", "m", Length, 0.5, Positive,
                            "Length l of the inverted pendulum"),
                          HandleAxis::Horizontal)},
-                 {}, false, false, false, makeInvertedPendulum});
+                 {}, ElementExtra::None, makeInvertedPendulum});
 
     c.push_back(
         {"air_spring", "Air spring",
@@ -155,7 +155,7 @@ std::vector<ElementType> buildCatalogue() {
                 "Absolute ambient pressure pa")),
           opt(P("polytropic", "Polytropic exponent", "", Dimensionless, 1.4, Positive,
                 "n = 1 isothermal, 1.4 adiabatic (air)"))},
-         {}, false, false, false, makeAirSpring});
+         {}, ElementExtra::None, makeAirSpring});
 
     c.push_back({"euler_spring", "Euler spring",
                  "Post-buckled pin-ended columns (exact elastica): a nearly constant force",
@@ -175,7 +175,7 @@ std::vector<ElementType> buildCatalogue() {
                              0.5, Positive, "Bending stiffness EI of each column")),
                   opt(balance(P("precompression", "Precompression", "m", Length, 0.01, Positive,
                                 "End shortening Δ0 at q = 0; \"balance\" carries the load")))},
-                 {}, false, false, false, makeEulerSpring});
+                 {}, ElementExtra::None, makeEulerSpring});
 
     c.push_back({"magnets", "Magnets",
                  "Payload magnet between two fixed magnets (coaxial point dipoles)",
@@ -195,7 +195,7 @@ std::vector<ElementType> buildCatalogue() {
                            "Distance from the payload magnet to each fixed magnet at q = 0"),
                          HandleAxis::Horizontal)},
                  {{"arrangement", "Arrangement", {"attract", "repel"}, "attract"}},
-                 false, false, false, makeMagnets});
+                 ElementExtra::None, makeMagnets});
 
     c.push_back(
         {"zero_length_spring", "Zero-length spring",
@@ -210,7 +210,7 @@ std::vector<ElementType> buildCatalogue() {
          "boom in equilibrium at every angle (an infinite period); a small tilt β or a small free "
          "length L0 gives a long, finite period.",
          Role::Original,
-         {logScale(P("stiffness", "Stiffness", "N/m", Stiffness, 1000, Positive, "Spring rate k")),
+         {logScale(P("stiffness", "Stiffness", "N/m", SpringRate, 1000, Positive, "Spring rate k")),
           opt(P("free_length", "Free length", "m", Length, 0.0, NonNegative,
                 "Unloaded length L0 (0 = ideal zero-length spring)")),
           P("anchor_radius", "Anchor radius", "m", Length, 0.2, Positive,
@@ -219,7 +219,7 @@ std::vector<ElementType> buildCatalogue() {
                 "Angle β of the anchor from the vertical towards the payload")),
           P("attach_radius", "Attach radius", "m", Length, 0.2, Positive,
             "Distance b of the spring's attachment along the boom")},
-         {}, false, false, false, makeZeroLengthSpring});
+         {}, ElementExtra::None, makeZeroLengthSpring});
 
     c.push_back({"polynomial", "Polynomial",
                  "Fitted characteristic F = k1 q + k2 q² + k3 q³ + k5 q⁵",
@@ -237,7 +237,7 @@ std::vector<ElementType> buildCatalogue() {
                   opt(P("k2", "k2", "N/m²", Coefficient, 0, Any, "Quadratic force coefficient")),
                   opt(P("k3", "k3", "N/m³", Coefficient, 0, Any, "Cubic force coefficient")),
                   opt(P("k5", "k5", "N/m⁵", Coefficient, 0, Any, "Quintic force coefficient"))},
-                 {}, false, false, false, makePolynomial});
+                 {}, ElementExtra::None, makePolynomial});
 
     c.push_back({"series", "Series chain",
                  "Two elements in series through a massless node (e.g. spring + negative "
@@ -248,7 +248,7 @@ std::vector<ElementType> buildCatalogue() {
                  "a spring in series with a negative-stiffness element. The chain's stiffness is "
                  "Ka Kb/(Ka + Kb). Where the internal node is itself unstable (Ka + Kb ≤ 0 there) "
                  "the equilibrium is reported unstable, with the reason.",
-                 Role::Either, {}, {}, true, false, false, makeSeries});
+                 Role::Either, {}, {}, ElementExtra::Children, makeSeries});
 
     c.push_back({"expression", "Expression",
                  "User formula for the energy U(q) with named constants",
@@ -260,7 +260,7 @@ std::vector<ElementType> buildCatalogue() {
                  "abs, …) are available. Force and stiffness are computed by finite differences, "
                  "so keep the formula smooth over the design range.",
                  Role::Either, {}, {},
-                 false, true, false, makeExpression});
+                 ElementExtra::Expression, makeExpression});
 
     c.push_back({"force_table", "Force table",
                  "Measured force-deflection points, monotone cubic interpolation",
@@ -271,7 +271,7 @@ std::vector<ElementType> buildCatalogue() {
                  "which never overshoots between the points; the element is defined only between "
                  "the first and the last q, so keep the design range inside the table.",
                  Role::Either,
-                 {}, {}, false, false, true, makeForceTable});
+                 {}, {}, ElementExtra::Table, makeForceTable});
     return c;
 }
 
@@ -426,7 +426,7 @@ void validateElementData(const ElementData& e, const std::string& path) {
             throw DesignError(path + "." + c.key,
                               "expected one of " + list + ", got \"" + it->second + "\"");
     }
-    if (t->hasChildren) {
+    if (t->extra == ElementExtra::Children) {
         if (e.children.size() != 2)
             throw DesignError(path + ".elements",
                               "a series chain needs exactly two elements, got " +

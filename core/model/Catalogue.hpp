@@ -15,15 +15,17 @@
 
 namespace isolab {
 
-/// Physical quantity of a parameter (drives display units in the GUI).
+/// Physical quantity of a parameter (drives display units in the GUI). A parameter's unit comes
+/// from what it is: only the generalized quantities (along q) change with the coordinate.
 enum class Quantity {
     Dimensionless,
     Count,
     Length,
     Angle,
     Mass,
-    Force,      ///< N (N·m for rotation)
-    Stiffness,  ///< N/m (N·m/rad for rotation)
+    Force,      ///< generalized force along q: N (N·m for rotation)
+    Stiffness,  ///< generalized stiffness d²U/dq²: N/m (N·m/rad for rotation)
+    SpringRate, ///< a physical spring between two points: N/m whatever the coordinate
     Pressure,
     Area,
     Volume,
@@ -68,6 +70,14 @@ struct ChoiceSpec {
 
 enum class Role { Original, Added, Either };
 
+/// What describes an element besides its numeric parameters and choices (its JSON fields).
+enum class ElementExtra {
+    None,       ///< parameters only
+    Children,   ///< `elements`: two child elements (series)
+    Expression, ///< `energy` and `constants` (expression)
+    Table,      ///< `points`: [q, F] pairs or a CSV path (force_table)
+};
+
 /// Factory: builds the element from validated data. `path` names it in error messages.
 using ElementFactory = std::function<ElementPtr(const ElementData&, const ElementContext&,
                                                 const std::string& path)>;
@@ -85,9 +95,7 @@ struct ElementType {
     Role role = Role::Either;
     std::vector<ParamSpec> params;
     std::vector<ChoiceSpec> choices;
-    bool hasChildren = false;   ///< series
-    bool hasExpression = false; ///< expression
-    bool hasTable = false;      ///< force_table
+    ElementExtra extra = ElementExtra::None;
     ElementFactory make;
 
     const ParamSpec* param(std::string_view key) const;

@@ -32,6 +32,7 @@ double factor(const ParamSpec& p, double f, double w) {
     case Quantity::Mass:
         return w; // weight mp·g
     case Quantity::Stiffness:
+    case Quantity::SpringRate:
         return w / f;
     case Quantity::Area:
         return w; // pressure unchanged: force p·A

@@ -110,7 +110,7 @@ private slots:
         const double f = 1.7, w = 3.2;
         int compared = 0;
         for (const ElementType& t : elementCatalogue()) {
-            if (t.hasExpression)
+            if (t.extra == ElementExtra::Expression)
                 continue;
             ElementData e = defaultElement(t.type);
             for (const auto& key : e.balance)

@@ -57,9 +57,9 @@ private slots:
             QCOMPARE(o.value("details").toString(), s(t.details));
             QVERIFY2(!t.formula.empty() && !t.details.empty(), t.type.c_str());
             QCOMPARE(o.value("role").toString(), QString::fromUtf8(roleText(t.role)));
-            QCOMPARE(o.value("has_children").toBool(), t.hasChildren);
-            QCOMPARE(o.value("has_expression").toBool(), t.hasExpression);
-            QCOMPARE(o.value("has_table").toBool(), t.hasTable);
+            QCOMPARE(o.value("has_children").toBool(), t.extra == ElementExtra::Children);
+            QCOMPARE(o.value("has_expression").toBool(), t.extra == ElementExtra::Expression);
+            QCOMPARE(o.value("has_table").toBool(), t.extra == ElementExtra::Table);
             const QJsonArray ps = o.value("parameters").toArray();
             QCOMPARE(ps.size(), qsizetype(t.params.size()));
             for (qsizetype k = 0; k < ps.size(); ++k) {

@@ -88,7 +88,7 @@ std::string page(const ElementType& t) {
         o << "Usually part of the **" << isolab::roleText(t.role) << "** system.\n\n";
     o << "## Potential\n\n    " << t.formula << "\n\n";
     o << md(t.details) << "\n\n";
-    const bool structured = t.hasChildren || t.hasExpression || t.hasTable;
+    const bool structured = t.extra != isolab::ElementExtra::None;
     o << (structured ? "## Fields\n\n" : "## Parameters\n\n");
     if (!t.params.empty()) {
         o << "| key | name | meaning | unit (SI) | default | allowed | notes |\n"
