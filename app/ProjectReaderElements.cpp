@@ -60,13 +60,13 @@ ElementData ProjectReader::element(const QJsonValue& v, const QString& path) {
             values << q(x);
         e.choices[c.key] = s(choice(o.value(key), join(path, key), values));
     }
-    if (t->hasChildren) {
+    if (t->extra == ElementExtra::Children) {
         known << "elements";
         if (!o.contains("elements"))
             fail(join(path, "elements"), "missing: a series chain lists its two elements");
         e.children = elementList(o.value("elements"), join(path, "elements"));
     }
-    if (t->hasExpression) {
+    if (t->extra == ElementExtra::Expression) {
         known << "energy" << "constants";
         if (!o.contains("energy"))
             fail(join(path, "energy"), "missing: the energy U(q) as a formula in q");
@@ -83,7 +83,7 @@ ElementData ProjectReader::element(const QJsonValue& v, const QString& path) {
             }
         }
     }
-    if (t->hasTable) {
+    if (t->extra == ElementExtra::Table) {
         known << "points";
         if (!o.contains("points"))
             fail(join(path, "points"),

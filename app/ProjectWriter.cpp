@@ -95,7 +95,7 @@ void writeElementFull(QByteArray& out, const ElementData& e) {
     for (const auto& [k, v] : e.choices)
         if (!choicesWritten.count(k))
             w.string(k, v);
-    if ((t && t->hasChildren) || !e.children.empty()) {
+    if ((t && t->extra == ElementExtra::Children) || !e.children.empty()) {
         w.key("elements");
         out += '[';
         for (std::size_t i = 0; i < e.children.size(); ++i) {
@@ -105,7 +105,7 @@ void writeElementFull(QByteArray& out, const ElementData& e) {
         }
         out += ']';
     }
-    if ((t && t->hasExpression) || !e.expression.empty()) {
+    if ((t && t->extra == ElementExtra::Expression) || !e.expression.empty()) {
         w.string("energy", e.expression);
         w.key("constants");
         ObjectWriter cw(out);
@@ -113,7 +113,7 @@ void writeElementFull(QByteArray& out, const ElementData& e) {
             cw.number(k, v);
         cw.close();
     }
-    if ((t && t->hasTable) || !e.points.empty() || !e.pointsFile.empty()) {
+    if ((t && t->extra == ElementExtra::Table) || !e.points.empty() || !e.pointsFile.empty()) {
         w.key("points");
         if (!e.pointsFile.empty()) {
             appendString(out, e.pointsFile);

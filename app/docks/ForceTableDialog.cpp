@@ -96,7 +96,7 @@ ElementData* ForceTableDialog::element(Design& d) const {
         const auto parts = splitElementPath(m_path.toStdString());
         ElementData* e = parts && parts->rest.empty() ? findElement(d, parts->element) : nullptr;
         const ElementType* t = e ? findElementType(e->type) : nullptr;
-        return t && t->hasTable ? e : nullptr; // the element may have changed type meanwhile
+        return t && t->extra == ElementExtra::Table ? e : nullptr; // the element may have changed type meanwhile
     } catch (const DesignError&) {
         return nullptr;
     }

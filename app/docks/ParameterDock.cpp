@@ -317,7 +317,7 @@ void ParameterDock::addElementRows(const ElementData& e, const QString& path, Co
                           refreshValues();
                   });
     }
-    if (t->hasExpression) {
+    if (t->extra == ElementExtra::Expression) {
         addText(tr("Energy U(q)"), QString::fromStdString(e.expression),
                 [this, path](const QString& v) {
                     Design d = m_project->committedDesign();
@@ -329,7 +329,7 @@ void ParameterDock::addElementRows(const ElementData& e, const QString& path, Co
                       QString::fromStdString(name), {}, false, Bound::Any, tr("Named constant"),
                       false);
     }
-    if (t->hasTable) {
+    if (t->extra == ElementExtra::Table) {
         auto* w = new QWidget(m_body);
         auto* h = new QHBoxLayout(w);
         h->setContentsMargins(0, 0, 0, 0);

@@ -1,5 +1,7 @@
 #include "model/ElementDefaults.hpp"
 
+#include "model/BalanceFix.hpp"
+
 #include "model/Catalogue.hpp"
 #include "model/Model.hpp"
 
@@ -32,6 +34,7 @@ double factor(const ParamSpec& p, double f, double w) {
     case Quantity::Mass:
         return w; // weight mp·g
     case Quantity::Stiffness:
+    case Quantity::SpringRate:
         return w / f;
     case Quantity::Area:
         return w; // pressure unchanged: force p·A
@@ -89,12 +92,10 @@ ElementData defaultElementFor(std::string_view type, const Design& design, bool 
     ElementData base = defaultElement(type);
     if (!findElementType(type))
         return base;
-    // A second "balance" would be ambiguous, and an added system does not carry the load.
-    if (added || anyBalance(design.original) || anyBalance(design.added)) {
-        for (const auto& key : base.balance)
-            base.numbers[key] = 0.0;
-        base.balance.clear();
-    }
+    // A second "balance" would be ambiguous, and an added system does not carry the load:
+    // the catalogue's default instead (0 would break a positive-only pressure).
+    if (added || anyBalance(design.original) || anyBalance(design.added))
+        fixBalance(base);
 
     const double reach = std::max(std::abs(design.range[0]), std::abs(design.range[1]));
     // A quarter beyond the range: a table or a stroke should not end exactly at the range end.

@@ -93,6 +93,17 @@ private slots:
         QVERIFY(table.points.front()[0] < -0.06 && table.points.back()[0] > 0.06);
     }
 
+    // A new air spring beside the balanced one got pressure 0, which its "> 0" bound refuses.
+    void droppedBalanceTakesTheDefault() {
+        const Design d = ProjectFile::read("example:air-spring").design; // balanced pressure
+        const ElementData a = defaultElementFor("air_spring", d, false);
+        QVERIFY(a.balance.empty());
+        QVERIFY2(a.number("pressure") > 0, qPrintable(QString::number(a.number("pressure"))));
+        Design with = d;
+        with.original.push_back(a);
+        QString why;
+        QVERIFY2(builds(with, &why), qPrintable(why));
+    }
     void balanceIsDroppedWhenTheDesignHasOne() {
         const Design d = ProjectFile::read("example:driver-seat").design; // balanced preload
         const ElementData s = defaultElementFor("linear_spring", d, false);
@@ -110,7 +121,7 @@ private slots:
         const double f = 1.7, w = 3.2;
         int compared = 0;
         for (const ElementType& t : elementCatalogue()) {
-            if (t.hasExpression)
+            if (t.extra == ElementExtra::Expression)
                 continue;
             ElementData e = defaultElement(t.type);
             for (const auto& key : e.balance)
