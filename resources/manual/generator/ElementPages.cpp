@@ -6,6 +6,7 @@
 //   isolab_manualgen OUTDIR           write the pages into OUTDIR (created if missing)
 //   isolab_manualgen --check DIR      exit 1 when DIR's pages differ from a regeneration
 #include "model/Catalogue.hpp"
+#include "numerics/Format.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -21,12 +22,7 @@ using isolab::ParamSpec;
 
 namespace {
 
-std::string number(double v) {
-    std::ostringstream s;
-    s.precision(6);
-    s << v;
-    return s.str();
-}
+std::string number(double v) { return formatNumber(v, 6); }
 
 /// Catalogue text as Markdown prose: a formula such as 0.5*k*q^2 must not turn into emphasis.
 std::string md(const std::string& s) {
