@@ -20,6 +20,7 @@
 #include "docks/ComfortDock.h"
 #include "docks/DesignTreeDock.h"
 #include "docks/ParameterDock.h"
+#include "model/ElementDefaults.hpp"
 
 #include <QApplication>
 #include <QCloseEvent>
@@ -365,14 +366,7 @@ void MainWindow::revert() {
 void MainWindow::newEmpty() {
     if (!maybeSave())
         return;
-    Design d;
-    d.title = tr("New design").toStdString();
-    d.payload.mass = 50;
-    ElementData spring = defaultElement("linear_spring");
-    spring.numbers["stiffness"] = 5000;
-    d.original.push_back(spring);
-    d.range = {-0.05, 0.05};
-    m_project->reset(d);
+    m_project->reset(starterDesign(tr("New design").toStdString()));
 }
 
 bool MainWindow::maybeSave() {

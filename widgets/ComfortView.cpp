@@ -156,10 +156,7 @@ ComfortView::ComfortView(QWidget* parent) : QWidget(parent) {
     sl->addLayout(buttons);
     split->addWidget(side);
 
-    m_spectra = new QCustomPlot(split);
-    m_spectra->setObjectName("comfortSpectra");
-    plot::applyStyle(m_spectra);
-    m_spectra->setMinimumSize(260, 180);
+    m_spectra = plot::createPlot(split, QStringLiteral("comfortSpectra"), {260, 180});
     logAxes(m_spectra);
     m_spectra->xAxis->setLabel(tr("f (Hz)"));
     m_spectra->yAxis->setLabel(tr("acceleration PSD ((m/s²)²/Hz)"));
@@ -167,10 +164,7 @@ ComfortView::ComfortView(QWidget* parent) : QWidget(parent) {
     PlotExport::installContextMenu(m_spectra, QStringLiteral("comfort-spectra"));
     split->addWidget(m_spectra);
 
-    m_vc = new QCustomPlot(split);
-    m_vc->setObjectName("comfortVc");
-    plot::applyStyle(m_vc);
-    m_vc->setMinimumSize(260, 180);
+    m_vc = plot::createPlot(split, QStringLiteral("comfortVc"), {260, 180});
     logAxes(m_vc);
     m_vc->xAxis->setLabel(tr("one-third-octave band (Hz)"));
     m_vc->yAxis->setLabel(tr("rms velocity (µm/s)"));

@@ -38,10 +38,7 @@ FreeResponseView::FreeResponseView(QWidget* parent) : QWidget(parent) {
     top->addWidget(m_summary, 1);
     lay->addLayout(top);
 
-    m_plot = new QCustomPlot(this);
-    m_plot->setObjectName("freeResponse");
-    plot::applyStyle(m_plot);
-    m_plot->setMinimumSize(300, 180);
+    m_plot = plot::createPlot(this, QStringLiteral("freeResponse"));
     lay->addWidget(m_plot, 1);
     m_original = m_plot->addGraph();
     m_original->setName(tr("Original alone"));

@@ -44,4 +44,12 @@ void legendAbove(QCustomPlot* plot, int columns) {
     legend->setLayer(QStringLiteral("legend"));
 }
 
+QCustomPlot* createPlot(QWidget* parent, const QString& objectName, QSize minimum) {
+    auto* p = new QCustomPlot(parent);
+    p->setObjectName(objectName);
+    applyStyle(p);
+    p->setMinimumSize(minimum);
+    return p;
+}
+
 } // namespace isolab::plot

@@ -125,10 +125,7 @@ SweepView::SweepView(QWidget* parent) : QWidget(parent) {
     actions->addStretch(1);
     lay->addLayout(actions);
 
-    m_plot = new QCustomPlot(this);
-    m_plot->setObjectName("sweep");
-    plot::applyStyle(m_plot);
-    m_plot->setMinimumSize(300, 180);
+    m_plot = plot::createPlot(this, QStringLiteral("sweep"));
     lay->addWidget(m_plot, 1);
     m_status = new QLabel(this);
     m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);

@@ -111,10 +111,7 @@ TransmissibilityView::TransmissibilityView(QWidget* parent) : QWidget(parent) {
     controls->addStretch(1);
     lay->addLayout(controls);
 
-    m_plot = new QCustomPlot(this);
-    m_plot->setObjectName("transmissibility");
-    plot::applyStyle(m_plot);
-    m_plot->setMinimumSize(300, 180);
+    m_plot = plot::createPlot(this, QStringLiteral("transmissibility"));
     lay->addWidget(m_plot, 1);
 
     auto* bottom = new QHBoxLayout;

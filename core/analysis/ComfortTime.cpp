@@ -1,6 +1,7 @@
 // The time-domain comfort check (SPEC §1.5): a seeded realisation of the base acceleration and
 // the nonlinear relative motion A z'' + c z' + F(z) = −A ÿ, weighted by the digital filter.
 #include "analysis/Comfort.hpp"
+#include "numerics/Format.hpp"
 #include "analysis/DynamicsInternal.hpp"
 
 #include <boost/numeric/odeint.hpp>
@@ -37,11 +38,7 @@ std::size_t nextPowerOfTwo(double x) {
     return n;
 }
 
-std::string seconds(double t) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.4g s", t);
-    return buf;
-}
+std::string seconds(double t) { return formatNumber(t, 4) + " s"; }
 
 } // namespace
 

@@ -1,6 +1,7 @@
 // Free response with the full nonlinear inertia and force (SPEC §1.2 `free_response`):
 //     A(q) q'' + ½A'(q) q'² + c q' + F(q) = 0,  q(0) = q_op + initial, q'(0) = 0.
 #include "analysis/Dynamics.hpp"
+#include "numerics/Format.hpp"
 #include "analysis/DynamicsInternal.hpp"
 
 #include <boost/numeric/odeint.hpp>
@@ -54,11 +55,7 @@ template <class G> double bracketRoot(G g, double a, double b, double ga, double
     return 0.5 * (a + b);
 }
 
-std::string seconds(double t) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.4g s", t);
-    return buf;
-}
+std::string seconds(double t) { return formatNumber(t, 4) + " s"; }
 
 } // namespace
 

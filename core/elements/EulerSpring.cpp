@@ -17,6 +17,7 @@
 // division by m(1 − m) is harmless), invert Δ(m) as a jet by Newton on jets, compose P with
 // it and integrate once: U's coefficients come from F's, so F = −nP holds to the last digit.
 #include "elements/Elements.hpp"
+#include "numerics/Format.hpp"
 #include "elements/ParamValues.hpp"
 
 #include <boost/math/special_functions/ellint_1.hpp>
@@ -105,12 +106,7 @@ template <int N> void ellipticSeries(double m0, Jet<N>& K, Jet<N>& D) {
     D = (K - E) / (Jet<N>::variable(m0));
 }
 
-std::string fmt(double v) {
-    std::ostringstream s;
-    s.precision(10);
-    s << v;
-    return s.str();
-}
+std::string fmt(double v) { return formatNumber(v); }
 
 class EulerSpring : public Element {
 public:

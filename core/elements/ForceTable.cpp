@@ -12,6 +12,7 @@
 // A CSV file path in the project is resolved into `points` by the app layer; the core only
 // reads `points`.
 #include "elements/Elements.hpp"
+#include "numerics/Format.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -21,12 +22,7 @@
 namespace isolab::elements {
 namespace {
 
-std::string fmt(double v) {
-    std::ostringstream s;
-    s.precision(10);
-    s << v;
-    return s.str();
-}
+std::string fmt(double v) { return formatNumber(v); }
 
 double sign(double v) { return (v > 0) - (v < 0); }
 

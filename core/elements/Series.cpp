@@ -10,6 +10,7 @@
 // The chain is massless: the children's inertia is ignored (a pendulum or inverted pendulum
 // inside a series chain contributes its potential only).
 #include "elements/Elements.hpp"
+#include "numerics/Format.hpp"
 
 #include <boost/math/tools/roots.hpp>
 
@@ -21,12 +22,7 @@
 namespace isolab::elements {
 namespace {
 
-std::string fmt(double v) {
-    std::ostringstream s;
-    s.precision(6);
-    s << v;
-    return s.str();
-}
+std::string fmt(double v) { return formatNumber(v, 6); }
 
 class Series : public Element {
 public:

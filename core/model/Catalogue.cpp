@@ -1,4 +1,5 @@
 #include "model/Catalogue.hpp"
+#include "numerics/Format.hpp"
 
 #include "model/CatalogueRows.hpp"
 
@@ -23,12 +24,7 @@ const ChoiceSpec* ElementType::choice(std::string_view key) const {
 
 namespace {
 
-std::string fmt(double v) {
-    std::ostringstream s;
-    s.precision(12);
-    s << v;
-    return s.str();
-}
+std::string fmt(double v) { return formatNumber(v, 12); }
 
 } // namespace
 

@@ -1,4 +1,5 @@
 #include "model/DesignFields.hpp"
+#include "numerics/Format.hpp"
 
 #include <algorithm>
 #include <array>
@@ -11,7 +12,7 @@ namespace isolab {
 namespace {
 
 // Numbers in messages: 10 significant digits, as Model's own messages.
-std::string fmt(double v) { return (std::ostringstream() << std::setprecision(10) << v).str(); }
+std::string fmt(double v) { return formatNumber(v); }
 
 // The JSON strings of each enum, in enum order (the one place they are spelled).
 constexpr const char* kCoordinates[] = {"translation", "rotation"};

@@ -129,4 +129,15 @@ ElementData defaultElementFor(std::string_view type, const Design& design, bool 
     return first;
 }
 
+Design starterDesign(const std::string& title) {
+    Design d;
+    d.title = title;
+    d.payload.mass = 50;
+    ElementData spring = defaultElement("linear_spring");
+    spring.numbers["stiffness"] = 5000;
+    d.original.push_back(spring);
+    d.range = {-0.05, 0.05};
+    return d;
+}
+
 } // namespace isolab

@@ -9,6 +9,7 @@
 
 #include "model/Design.hpp"
 
+#include <string>
 #include <string_view>
 
 namespace isolab {
@@ -27,5 +28,9 @@ ElementData scaleElementDefaults(const ElementData& e, double lengthScale, doubl
 /// the design with it), and without "balance" when the design has one already or it is added.
 /// An unknown type gives an element with only its type set.
 ElementData defaultElementFor(std::string_view type, const Design& design, bool added);
+
+/// The design File ▸ New starts from: a 50 kg payload on a 5000 N/m linear spring whose
+/// preload is balanced, over ±50 mm — valid, so every view has something to show.
+Design starterDesign(const std::string& title);
 
 } // namespace isolab

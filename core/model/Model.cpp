@@ -1,4 +1,5 @@
 #include "model/Model.hpp"
+#include "numerics/Format.hpp"
 
 #include <boost/math/tools/roots.hpp>
 
@@ -9,12 +10,7 @@
 namespace isolab {
 namespace {
 
-std::string fmt(double v) {
-    std::ostringstream s;
-    s.precision(10);
-    s << v;
-    return s.str();
-}
+std::string fmt(double v) { return formatNumber(v); }
 
 struct BalanceRef {
     std::vector<ElementData>* list;

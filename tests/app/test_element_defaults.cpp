@@ -9,6 +9,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <numbers>
 
 using namespace isolab;
 
@@ -103,6 +104,14 @@ private slots:
         with.original.push_back(a);
         QString why;
         QVERIFY2(builds(with, &why), qPrintable(why));
+    }
+    // File ▸ New: valid, its payload balanced on the spring, fn = √(k/m)/2π.
+    void starterDesignBuilds() {
+        const Model m = Model::build(starterDesign("New design"));
+        QCOMPARE(m.design().title, std::string("New design"));
+        QVERIFY(std::abs(m.eval(Group::Total, 0.0).F) < 1e-9);
+        const double fn = std::sqrt(m.eval(Group::Total, 0.0).K / m.inertia(0.0)) / (2 * std::numbers::pi);
+        QVERIFY(std::abs(fn - std::sqrt(5000.0 / 50.0) / (2 * std::numbers::pi)) < 1e-12);
     }
     void balanceIsDroppedWhenTheDesignHasOne() {
         const Design d = ProjectFile::read("example:driver-seat").design; // balanced preload

@@ -72,6 +72,19 @@ Design seriesDesign(const ElementData& second) {
     return d;
 }
 
+// Opens a design that builds and selects its series "chain" in the tree.
+void openChain(MainWindow& w, const Design& d) {
+    try {
+        Model::build(d);
+    } catch (const DesignError& e) {
+        QFAIL(e.what());
+    }
+    showWindow(w);
+    w.project()->reset(d);
+    QCoreApplication::processEvents();
+    clickTreeItem(w, "chain");
+}
+
 } // namespace
 
 class TestElementEdits : public QObject {
@@ -143,17 +156,8 @@ private slots:
         m.numbers["moment_payload"] = 0.1;
         m.numbers["moment_fixed"] = 0.1;
         m.choices["arrangement"] = "repel";
-        const Design d = seriesDesign(m);
-        try {
-            Model::build(d);
-        } catch (const DesignError& e) {
-            QFAIL(e.what());
-        }
         MainWindow w;
-        showWindow(w);
-        w.project()->reset(d);
-        QCoreApplication::processEvents();
-        clickTreeItem(w, "chain");
+        openChain(w, seriesDesign(m));
         const auto combos = w.parameterDock()->findChildren<QComboBox*>();
         QComboBox* arrangement = nullptr;
         for (QComboBox* c : combos)
@@ -179,17 +183,8 @@ private slots:
         ElementData x = defaultElement("expression");
         x.expression = "0.5*k*q^2";
         x.constants = {{"k", 80.0}};
-        const Design d = seriesDesign(x);
-        try {
-            Model::build(d);
-        } catch (const DesignError& e) {
-            QFAIL(e.what());
-        }
         MainWindow w;
-        showWindow(w);
-        w.project()->reset(d);
-        QCoreApplication::processEvents();
-        clickTreeItem(w, "chain");
+        openChain(w, seriesDesign(x));
         QLineEdit* energy = w.parameterDock()->textField(tr("Energy U(q)"));
         QVERIFY(energy);
         typeInto(energy, "0.25*k*q^2");

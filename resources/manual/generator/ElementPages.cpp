@@ -22,7 +22,7 @@ using isolab::ParamSpec;
 
 namespace {
 
-std::string number(double v) { return formatNumber(v, 6); }
+std::string number(double v) { return isolab::formatNumber(v, 6); }
 
 /// Catalogue text as Markdown prose: a formula such as 0.5*k*q^2 must not turn into emphasis.
 std::string md(const std::string& s) {
