@@ -120,6 +120,19 @@ Design carrella(int points = 60) {
 /// Relative frequency difference.
 double rel(double a, double b) { return std::abs(a / b - 1); }
 
+/// Both results Ok, both find a jump down and a jump up, and HB's jumps lie within `tol`
+/// (relative) of the time domain's.
+void checkJumpsAgree(const FrfResult& hb, const FrfResult& td, double tol) {
+    QCOMPARE(hb.status, Status::Ok);
+    QCOMPARE(td.status, Status::Ok);
+    QVERIFY(hb.summary.jumpDownHz && td.summary.jumpDownHz);
+    QVERIFY(hb.summary.jumpUpHz && td.summary.jumpUpHz);
+    QVERIFY2(rel(*hb.summary.jumpDownHz, *td.summary.jumpDownHz) < tol,
+             qPrintable(QString("%1 vs %2").arg(*hb.summary.jumpDownHz).arg(*td.summary.jumpDownHz)));
+    QVERIFY2(rel(*hb.summary.jumpUpHz, *td.summary.jumpUpHz) < tol,
+             qPrintable(QString("%1 vs %2").arg(*hb.summary.jumpUpHz).arg(*td.summary.jumpUpHz)));
+}
+
 /// T of the HB stable branch at f closest to `near` (linear interpolation between stable
 /// neighbours), or NaN.
 double hbStableT(const FrfResult& hb, double f, double near) {
@@ -267,14 +280,7 @@ private slots:
         o.method = FrfMethod::Time;
         o.frequenciesHz.clear();
         const FrfResult td = computeFrf(m, statics(m), o);
-        QCOMPARE(hb.status, Status::Ok);
-        QCOMPARE(td.status, Status::Ok);
-        QVERIFY(hb.summary.jumpDownHz && td.summary.jumpDownHz);
-        QVERIFY(hb.summary.jumpUpHz && td.summary.jumpUpHz);
-        QVERIFY2(rel(*hb.summary.jumpDownHz, *td.summary.jumpDownHz) < 2e-3,
-                 qPrintable(QString("%1 vs %2").arg(*hb.summary.jumpDownHz).arg(*td.summary.jumpDownHz)));
-        QVERIFY2(rel(*hb.summary.jumpUpHz, *td.summary.jumpUpHz) < 2e-3,
-                 qPrintable(QString("%1 vs %2").arg(*hb.summary.jumpUpHz).arg(*td.summary.jumpUpHz)));
+        checkJumpsAgree(hb, td, 2e-3);
         QVERIFY(*hb.truncation < 1e-3);
     }
 
@@ -288,14 +294,7 @@ private slots:
         Design fine = carrella(3000); // dense points: interpolation error well below 1e-3
         const Model mf = Model::build(fine);
         const FrfResult hb = computeFrf(mf, statics(mf), o);
-        QCOMPARE(hb.status, Status::Ok);
-        QCOMPARE(td.status, Status::Ok);
-        QVERIFY(hb.summary.jumpDownHz && td.summary.jumpDownHz);
-        QVERIFY(hb.summary.jumpUpHz && td.summary.jumpUpHz);
-        QVERIFY2(rel(*hb.summary.jumpDownHz, *td.summary.jumpDownHz) < 3e-3,
-                 qPrintable(QString("%1 vs %2").arg(*hb.summary.jumpDownHz).arg(*td.summary.jumpDownHz)));
-        QVERIFY2(rel(*hb.summary.jumpUpHz, *td.summary.jumpUpHz) < 3e-3,
-                 qPrintable(QString("%1 vs %2").arg(*hb.summary.jumpUpHz).arg(*td.summary.jumpUpHz)));
+        checkJumpsAgree(hb, td, 3e-3);
         int compared = 0;
         for (const FrfBranch* br : {&td.up, &td.down})
             for (std::size_t i = 0; i < br->frequencyHz.size(); ++i) {
@@ -352,12 +351,7 @@ private slots:
         const FrfResult hb = computeFrf(m, statics(m), o);
         o.method = FrfMethod::Time;
         const FrfResult td = computeFrf(m, statics(m), o);
-        QCOMPARE(td.status, Status::Ok);
-        QVERIFY(td.summary.jumpDownHz && td.summary.jumpUpHz);
-        QVERIFY2(rel(*hb.summary.jumpDownHz, *td.summary.jumpDownHz) < 3e-3,
-                 qPrintable(QString("%1 vs %2").arg(*hb.summary.jumpDownHz).arg(*td.summary.jumpDownHz)));
-        QVERIFY2(rel(*hb.summary.jumpUpHz, *td.summary.jumpUpHz) < 3e-3,
-                 qPrintable(QString("%1 vs %2").arg(*hb.summary.jumpUpHz).arg(*td.summary.jumpUpHz)));
+        checkJumpsAgree(hb, td, 3e-3);
     }
 
     void cancelAndProgress() {
