@@ -247,16 +247,7 @@ private slots:
 
     void pendulumFreePeriod() {
         // Rotation coordinate: U = m g l (1 − cos θ), A = m l²; undamped.
-        Design d;
-        d.payload.mass = 2;
-        d.payload.coordinate = Coordinate::Rotation;
-        d.payload.orientation = Orientation::Horizontal;
-        d.payload.arm = 0.8;
-        ElementData p = defaultElement("pendulum");
-        p.numbers["length"] = 0.8;
-        d.original.push_back(p);
-        d.range = {-3.0, 3.0};
-        const Model m = Model::build(d);
+        const Model m = Model::build(test::pendulumDesign(2, 0.8, 3.0, Coordinate::Rotation));
         const StaticResult st = handStatics(m);
         for (double th0 : {0.2, 1.0, 2.5}) {
             const FreeResponse fr = freeResponse(m, st, th0, 0, 2000);
@@ -273,14 +264,7 @@ private slots:
     void nonlinearInertiaPeriodMatchesPeriodIntegral() {
         // Translation pendulum: A(q) = m l²/(l² − q²) and U = m g (l − √(l² − q²)): the ½A'q'²
         // term matters. Compared with the period integral of Period.hpp at the same amplitude.
-        Design d;
-        d.payload.mass = 3;
-        d.payload.orientation = Orientation::Horizontal;
-        ElementData p = defaultElement("pendulum");
-        p.numbers["length"] = 1.0;
-        d.original.push_back(p);
-        d.range = {-0.95, 0.95};
-        const Model m = Model::build(d);
+        const Model m = Model::build(test::pendulumDesign(3, 1.0, 0.95));
         const StaticResult st = handStatics(m);
         for (double a : {0.1, 0.6, 0.9}) {
             const FreeResponse fr = freeResponse(m, st, a);

@@ -192,13 +192,7 @@ private slots:
 
     void escapeAndBadInput() {
         // Bistable oblique springs: beyond the escape amplitude the motion leaves the well.
-        Design d;
-        d.payload.mass = 1;
-        d.payload.orientation = Orientation::Horizontal;
-        ElementData s = defaultElement("linear_spring");
-        s.numbers = {{"stiffness", 1000}, {"preload", 0}};
-        s.balance.clear();
-        d.original.push_back(s);
+        Design d = test::horizontalOnSpring(1, 1000);
         ElementData o = defaultElement("oblique_springs");
         o.numbers = {{"count", 2}, {"stiffness", 2000}, {"free_length", 0.15}, {"span", 0.1}};
         d.added.push_back(o);

@@ -85,13 +85,7 @@ private slots:
         QVERIFY(!z.ok && QString::fromStdString(z.reason).contains("jumps"));
         // Target 0 across a plain stability limit (negative linear stiffness, no pitchfork):
         // the signed frequency ±√(|K|/A)/2π crosses 0 at k1 = −1000.
-        Design lin;
-        lin.payload.mass = 5;
-        lin.payload.orientation = Orientation::Horizontal;
-        ElementData sp = defaultElement("linear_spring");
-        sp.numbers = {{"stiffness", 1000}, {"preload", 0}};
-        sp.balance.clear();
-        lin.original.push_back(sp);
+        Design lin = test::horizontalOnSpring(5, 1000);
         ElementData neg = defaultElement("polynomial");
         neg.numbers = {{"k1", -500}, {"k2", 0}, {"k3", 0}, {"k5", 0}};
         lin.added.push_back(neg);

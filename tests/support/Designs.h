@@ -52,6 +52,40 @@ inline Design linearSpringMass(double zeta) {
     return d;
 }
 
+/// A linear spring of `stiffness` with a fixed `preload` (no "balance").
+inline ElementData fixedSpring(double stiffness, double preload = 0) {
+    ElementData s = defaultElement("linear_spring");
+    s.numbers = {{"stiffness", stiffness}, {"preload", preload}};
+    s.balance.clear();
+    return s;
+}
+
+/// `mass` moving horizontally (no weight on the coordinate) on fixedSpring(stiffness).
+inline Design horizontalOnSpring(double mass, double stiffness) {
+    Design d;
+    d.payload.mass = mass;
+    d.payload.orientation = Orientation::Horizontal;
+    d.original.push_back(fixedSpring(stiffness));
+    return d;
+}
+
+/// `mass` on a pendulum of `length`, horizontal orientation, range ±`range`: in translation
+/// the bob's horizontal offset, in rotation the angle with the arm equal to the length.
+inline Design pendulumDesign(double mass, double length, double range,
+                             Coordinate coordinate = Coordinate::Translation) {
+    Design d;
+    d.payload.mass = mass;
+    d.payload.coordinate = coordinate;
+    d.payload.orientation = Orientation::Horizontal;
+    if (coordinate == Coordinate::Rotation)
+        d.payload.arm = length;
+    ElementData p = defaultElement("pendulum");
+    p.numbers["length"] = length;
+    d.original.push_back(p);
+    d.range = {-range, range};
+    return d;
+}
+
 /// |a − b| / |b|.
 inline double relErr(double a, double b) { return std::abs(a - b) / std::abs(b); }
 
