@@ -1,22 +1,36 @@
 // Series elements: two springs (k1 k2/(k1 + k2)), a nonlinear pair against an independent
 // node solve, nesting, and an unstable massless node.
 #include "ElementTestSupport.h"
+#include "support/Designs.h"
 
 using namespace isolab;
 using namespace isolab::elementtest;
+using isolab::test::fixedSpring;
+
+namespace {
+
+/// A series element of two children.
+ElementData seriesOf(const ElementData& a, const ElementData& b) {
+    ElementData s;
+    s.type = "series";
+    s.children = {a, b};
+    return s;
+}
+
+/// A polynomial element U = ½ k1 q² + ⅓ k2 q³ + ¼ k3 q⁴ (k5 = 0).
+ElementData polynomial(double k1, double k2, double k3) {
+    ElementData b = defaultElement("polynomial");
+    b.numbers = {{"k1", k1}, {"k2", k2}, {"k3", k3}, {"k5", 0}};
+    return b;
+}
+
+} // namespace
 
 class TestElementsSeries : public QObject {
     Q_OBJECT
 private slots:
     void seriesOfTwoSprings() {
-        ElementData s;
-        s.type = "series";
-        ElementData a = defaultElement("linear_spring"), b = a;
-        a.balance.clear();
-        b.balance.clear();
-        a.numbers = {{"stiffness", 1000}, {"preload", 0}};
-        b.numbers = {{"stiffness", 3000}, {"preload", 0}};
-        s.children = {a, b};
+        ElementData s = seriesOf(fixedSpring(1000), fixedSpring(3000));
         const ElementPtr el = makeElement(s, translation(), "original[0]");
         for (double q : {-0.02, 0.0, 0.013}) {
             const Jet6 j = el->energy(Jet6::variable(q));
@@ -39,14 +53,8 @@ private slots:
     void seriesNonlinearAgainstIndependentSolve() {
         // Spring a (k = 2000) in series with a hardening polynomial b: solve the node by
         // bisection here and compare U, F and K = ka kb/(ka + kb).
-        ElementData s;
-        s.type = "series";
-        ElementData a = defaultElement("linear_spring");
-        a.balance.clear();
-        a.numbers = {{"stiffness", 2000}, {"preload", 0}};
-        ElementData b = defaultElement("polynomial");
-        b.numbers = {{"k1", 500}, {"k2", 3e4}, {"k3", 4e6}, {"k5", 0}};
-        s.children = {a, b};
+        const ElementData b = polynomial(500, 3e4, 4e6);
+        const ElementData s = seriesOf(fixedSpring(2000), b);
         const ElementPtr el = makeElement(s, translation(), "original[0]");
         auto fb = [](double y) { return 500 * y + 3e4 * y * y + 4e6 * y * y * y; };
         auto kb = [](double y) { return 500 + 6e4 * y + 12e6 * y * y; };
@@ -79,15 +87,7 @@ private slots:
         // massless node is unstable and must be reported.
         Design d = baseDesign(1);
         d.payload.orientation = Orientation::Horizontal;
-        ElementData s;
-        s.type = "series";
-        ElementData a = defaultElement("linear_spring");
-        a.balance.clear();
-        a.numbers = {{"stiffness", 100}, {"preload", 0}};
-        ElementData b = defaultElement("polynomial");
-        b.numbers = {{"k1", -120}, {"k2", 0}, {"k3", 1e5}, {"k5", 0}};
-        s.children = {a, b};
-        d.original.push_back(s);
+        d.original.push_back(seriesOf(fixedSpring(100), polynomial(-120, 0, 1e5)));
         const Model m = Model::build(d);
         const PointValue v = m.eval(Group::Total, 0.0);
         QVERIFY2(near(v.K, 600, 1e-9 * 600), qPrintable(num(v.K)));

@@ -152,6 +152,14 @@ double hbStableT(const FrfResult& hb, double f, double near) {
     return best;
 }
 
+/// The HB branch of `m` with `harmonics` harmonics, default options otherwise.
+HbBranch traceHb(const Model& m, int harmonics) {
+    FrfOptions o;
+    o.method = FrfMethod::HarmonicBalance;
+    o.harmonics = harmonics;
+    return traceHarmonicBalance(m, statics(m), o);
+}
+
 } // namespace
 
 class TestHarmonicBalance : public QObject {
@@ -214,10 +222,7 @@ private slots:
     void middleBranchExactlyUnstable() {
         // Between the two folds (in arc-length order) every point is unstable, elsewhere stable.
         const Model m = Model::build(nlvibDuffing());
-        FrfOptions o;
-        o.method = FrfMethod::HarmonicBalance;
-        o.harmonics = 5;
-        const HbBranch b = traceHarmonicBalance(m, statics(m), o);
+        const HbBranch b = traceHb(m, 5);
         QCOMPARE(b.folds.size(), std::size_t(2));
         for (std::size_t i = 0; i < b.points.size(); ++i) {
             const bool middle = i > b.folds[0].before && i <= b.folds[1].before;
@@ -234,10 +239,7 @@ private slots:
         // Start the full nonlinear equation on the HB orbit, slightly perturbed: on the middle
         // branch the perturbation grows, on the stable branches it dies out.
         const Model m = Model::build(nlvibDuffing());
-        FrfOptions o;
-        o.method = FrfMethod::HarmonicBalance;
-        o.harmonics = 9;
-        const HbBranch b = traceHarmonicBalance(m, statics(m), o);
+        const HbBranch b = traceHb(m, 9);
         QCOMPARE(b.folds.size(), std::size_t(2));
         const std::size_t mid = (b.folds[0].before + b.folds[1].before) / 2 + 1;
         // A stable point at the same frequency: the upper branch before the first fold.
