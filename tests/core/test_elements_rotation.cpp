@@ -5,6 +5,20 @@
 using namespace isolab;
 using namespace isolab::elementtest;
 
+namespace {
+
+/// baseDesign(mass) on a rotation coordinate with lever `arm`, range ±`range`.
+Design rotationDesign(double mass, double arm, Orientation orientation, double range) {
+    Design d = baseDesign(mass);
+    d.payload.coordinate = Coordinate::Rotation;
+    d.payload.orientation = orientation;
+    d.payload.arm = arm;
+    d.range = {-range, range};
+    return d;
+}
+
+} // namespace
+
 class TestElementsRotation : public QObject {
     Q_OBJECT
 private slots:
@@ -14,11 +28,7 @@ private slots:
         // itself at the pendulum's end, mp = M, arm = l) ω² = (kt − m g l)/(2 m l²) would double
         // count, so the general form is checked with separate payload and bob.
         const double m = 3, mp = 2, l = 0.4, arm = 0.25, g = 9.81, kt = 40;
-        Design d = baseDesign(m);
-        d.payload.coordinate = Coordinate::Rotation;
-        d.payload.orientation = Orientation::Horizontal;
-        d.payload.arm = arm;
-        d.range = {-0.3, 0.3};
+        Design d = rotationDesign(m, arm, Orientation::Horizontal, 0.3);
         ElementData t = defaultElement("linear_spring");
         t.balance.clear();
         t.numbers = {{"stiffness", kt}, {"preload", 0}};
@@ -45,11 +55,7 @@ private slots:
     void lacosteNeutralAndTilted() {
         const double mass = 2, arm = 0.3, g = 9.81, a = 0.25, b = 0.2;
         const double k = mass * g * arm / (a * b);
-        Design d = baseDesign(mass);
-        d.payload.coordinate = Coordinate::Rotation;
-        d.payload.orientation = Orientation::Vertical;
-        d.payload.arm = arm;
-        d.range = {-0.6, 0.6};
+        Design d = rotationDesign(mass, arm, Orientation::Vertical, 0.6);
         ElementData z = defaultElement("zero_length_spring");
         z.numbers = {{"stiffness", k}, {"free_length", 0}, {"anchor_radius", a},
                      {"anchor_tilt", 0}, {"attach_radius", b}};
