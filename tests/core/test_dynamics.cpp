@@ -46,15 +46,22 @@ Design linearDesign(double zeta = 0.1) {
 
 // Duffing isolator: m = 1 kg, k1 = (2π)² (fn = 1 Hz), k3 = γ k1, ζ = 0.02, horizontal.
 constexpr double kGamma = 150, kZeta = 0.02, kY = 0.002;
-Design duffingDesign() {
+constexpr double kK1 = 4 * kPi * kPi; // fn = 1 Hz at 1 kg
+
+/// 1 kg, horizontal, on a polynomial U = ½ kK1 q² + ¼ k3 q⁴.
+Design cubicOneHz(double k3) {
     Design d;
     d.payload.mass = 1;
     d.payload.orientation = Orientation::Horizontal;
     ElementData p = defaultElement("polynomial");
-    const double k1 = 4 * kPi * kPi;
-    p.numbers = {{"k1", k1}, {"k2", 0}, {"k3", kGamma * k1}, {"k5", 0}};
+    p.numbers = {{"k1", kK1}, {"k2", 0}, {"k3", k3}, {"k5", 0}};
     d.original.push_back(p);
-    d.viscousDamping = 2 * kZeta * std::sqrt(k1);
+    return d;
+}
+
+Design duffingDesign() {
+    Design d = cubicOneHz(kGamma * kK1);
+    d.viscousDamping = 2 * kZeta * std::sqrt(kK1);
     d.range = {-0.5, 0.5};
     d.excitation = {kY, 0.6, 1.8, 60};
     return d;
@@ -175,14 +182,8 @@ private slots:
 
     void escapeGivesStatusNotNaN() {
         // Softening well F = k1 z − k3 z³: saddles at ±√(k1/k3) = ±0.05; driven hard near fn.
-        Design d;
-        d.payload.mass = 1;
-        d.payload.orientation = Orientation::Horizontal;
-        ElementData p = defaultElement("polynomial");
-        const double k1 = 4 * kPi * kPi;
-        p.numbers = {{"k1", k1}, {"k2", 0}, {"k3", -k1 / 0.0025}, {"k5", 0}};
-        d.original.push_back(p);
-        d.viscousDamping = 2 * 0.02 * std::sqrt(k1);
+        Design d = cubicOneHz(-kK1 / 0.0025);
+        d.viscousDamping = 2 * 0.02 * std::sqrt(kK1);
         d.range = {-0.2, 0.2};
         d.excitation = {0.01, 0.3, 3, 30};
         const Model m = Model::build(d);
