@@ -2,6 +2,7 @@
 // linear closed form (base and force), the one-term frequency–amplitude relation of a Duffing
 // oscillator, the stepped-sine time domain (Duffing, Carrella QZS, an asymmetric well that needs
 // the mean term), Liouville's formula for the monodromy and direct perturbed time integrations.
+#include "support/Designs.h"
 #include "support/StatusCompare.h"
 #include "analysis/Dynamics.hpp"
 #include "analysis/HarmonicBalance.hpp"
@@ -20,16 +21,9 @@ using namespace isolab;
 namespace {
 constexpr double kPi = std::numbers::pi;
 
-// m = 10 kg on k = 4000 N/m, vertical, ζ = 0.1.
+// m = 10 kg on k = 4000 N/m (preload "balance"), vertical, ζ = 0.1.
 Design linearDesign() {
-    Design d;
-    d.payload.mass = 10;
-    ElementData s = defaultElement("linear_spring");
-    s.numbers["stiffness"] = 4000;
-    s.balance.insert("preload");
-    d.original.push_back(s);
-    d.viscousDamping = 2 * 0.1 * std::sqrt(4000.0 * 10);
-    d.range = {-0.05, 0.05};
+    Design d = test::linearSpringMass(0.1);
     d.excitation = {0.001, 0.1, 100.0, 40};
     return d;
 }
