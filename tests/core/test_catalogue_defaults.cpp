@@ -5,6 +5,7 @@
 #include "model/Catalogue.hpp"
 #include "model/Model.hpp"
 #include "model/ParamPath.hpp"
+#include "support/Designs.h"
 
 #include <QtTest>
 
@@ -22,14 +23,10 @@ QString num(double v) { return QString::number(v, 'g', 15); }
 /// prints the table default for an omitted optional parameter, the same number).
 double shown(const Design& d, const std::string& path) { return getParameter(d, path); }
 
+/// 10 kg on 1000 N/m (preload "balance"), undamped, range ±0.05 m, operating point 0.01 m.
 Design springDesign() {
-    Design d;
-    d.payload.mass = 10;
-    d.range = {-0.05, 0.05};
+    Design d = test::linearSpringMass(0, 1000);
     d.operatingPoint = 0.01;
-    ElementData s = defaultElement("linear_spring"); // preload "balance"
-    s.numbers["stiffness"] = 1000;
-    d.original.push_back(s);
     return d;
 }
 

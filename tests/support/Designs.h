@@ -39,15 +39,15 @@ inline Design driverSeatWithMagnets() {
     return d;
 }
 
-/// 10 kg on a 4000 N/m spring (fn = √(k/m)/2π = 3.183 Hz), vertical, damping ratio ζ,
-/// range ±0.05 m: the linear design of closed-form checks.
-inline Design linearSpringMass(double zeta) {
+/// 10 kg on a `stiffness` spring whose preload is "balance" (at 4000 N/m fn = √(k/m)/2π =
+/// 3.183 Hz), vertical, damping ratio ζ, range ±0.05 m: the linear design of closed-form checks.
+inline Design linearSpringMass(double zeta, double stiffness = 4000) {
     Design d;
     d.payload.mass = 10;
     ElementData s = defaultElement("linear_spring");
-    s.numbers["stiffness"] = 4000;
+    s.numbers["stiffness"] = stiffness;
     d.original.push_back(s);
-    d.viscousDamping = 2 * zeta * std::sqrt(4000.0 * 10);
+    d.viscousDamping = 2 * zeta * std::sqrt(stiffness * 10);
     d.range = {-0.05, 0.05};
     return d;
 }
