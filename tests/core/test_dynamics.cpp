@@ -46,15 +46,22 @@ Design linearDesign(double zeta = 0.1) {
 
 // Duffing isolator: m = 1 kg, k1 = (2π)² (fn = 1 Hz), k3 = γ k1, ζ = 0.02, horizontal.
 constexpr double kGamma = 150, kZeta = 0.02, kY = 0.002;
-Design duffingDesign() {
+constexpr double kK1 = 4 * kPi * kPi; // fn = 1 Hz at 1 kg
+
+/// 1 kg, horizontal, on a polynomial U = ½ kK1 q² + ¼ k3 q⁴.
+Design cubicOneHz(double k3) {
     Design d;
     d.payload.mass = 1;
     d.payload.orientation = Orientation::Horizontal;
     ElementData p = defaultElement("polynomial");
-    const double k1 = 4 * kPi * kPi;
-    p.numbers = {{"k1", k1}, {"k2", 0}, {"k3", kGamma * k1}, {"k5", 0}};
+    p.numbers = {{"k1", kK1}, {"k2", 0}, {"k3", k3}, {"k5", 0}};
     d.original.push_back(p);
-    d.viscousDamping = 2 * kZeta * std::sqrt(k1);
+    return d;
+}
+
+Design duffingDesign() {
+    Design d = cubicOneHz(kGamma * kK1);
+    d.viscousDamping = 2 * kZeta * std::sqrt(kK1);
     d.range = {-0.5, 0.5};
     d.excitation = {kY, 0.6, 1.8, 60};
     return d;
@@ -175,14 +182,8 @@ private slots:
 
     void escapeGivesStatusNotNaN() {
         // Softening well F = k1 z − k3 z³: saddles at ±√(k1/k3) = ±0.05; driven hard near fn.
-        Design d;
-        d.payload.mass = 1;
-        d.payload.orientation = Orientation::Horizontal;
-        ElementData p = defaultElement("polynomial");
-        const double k1 = 4 * kPi * kPi;
-        p.numbers = {{"k1", k1}, {"k2", 0}, {"k3", -k1 / 0.0025}, {"k5", 0}};
-        d.original.push_back(p);
-        d.viscousDamping = 2 * 0.02 * std::sqrt(k1);
+        Design d = cubicOneHz(-kK1 / 0.0025);
+        d.viscousDamping = 2 * 0.02 * std::sqrt(kK1);
         d.range = {-0.2, 0.2};
         d.excitation = {0.01, 0.3, 3, 30};
         const Model m = Model::build(d);
@@ -247,16 +248,7 @@ private slots:
 
     void pendulumFreePeriod() {
         // Rotation coordinate: U = m g l (1 − cos θ), A = m l²; undamped.
-        Design d;
-        d.payload.mass = 2;
-        d.payload.coordinate = Coordinate::Rotation;
-        d.payload.orientation = Orientation::Horizontal;
-        d.payload.arm = 0.8;
-        ElementData p = defaultElement("pendulum");
-        p.numbers["length"] = 0.8;
-        d.original.push_back(p);
-        d.range = {-3.0, 3.0};
-        const Model m = Model::build(d);
+        const Model m = Model::build(test::pendulumDesign(2, 0.8, 3.0, Coordinate::Rotation));
         const StaticResult st = handStatics(m);
         for (double th0 : {0.2, 1.0, 2.5}) {
             const FreeResponse fr = freeResponse(m, st, th0, 0, 2000);
@@ -273,14 +265,7 @@ private slots:
     void nonlinearInertiaPeriodMatchesPeriodIntegral() {
         // Translation pendulum: A(q) = m l²/(l² − q²) and U = m g (l − √(l² − q²)): the ½A'q'²
         // term matters. Compared with the period integral of Period.hpp at the same amplitude.
-        Design d;
-        d.payload.mass = 3;
-        d.payload.orientation = Orientation::Horizontal;
-        ElementData p = defaultElement("pendulum");
-        p.numbers["length"] = 1.0;
-        d.original.push_back(p);
-        d.range = {-0.95, 0.95};
-        const Model m = Model::build(d);
+        const Model m = Model::build(test::pendulumDesign(3, 1.0, 0.95));
         const StaticResult st = handStatics(m);
         for (double a : {0.1, 0.6, 0.9}) {
             const FreeResponse fr = freeResponse(m, st, a);

@@ -2,6 +2,7 @@
 // linear closed form (base and force), the one-term frequency–amplitude relation of a Duffing
 // oscillator, the stepped-sine time domain (Duffing, Carrella QZS, an asymmetric well that needs
 // the mean term), Liouville's formula for the monodromy and direct perturbed time integrations.
+#include "support/Designs.h"
 #include "support/StatusCompare.h"
 #include "analysis/Dynamics.hpp"
 #include "analysis/HarmonicBalance.hpp"
@@ -20,16 +21,9 @@ using namespace isolab;
 namespace {
 constexpr double kPi = std::numbers::pi;
 
-// m = 10 kg on k = 4000 N/m, vertical, ζ = 0.1.
+// m = 10 kg on k = 4000 N/m (preload "balance"), vertical, ζ = 0.1.
 Design linearDesign() {
-    Design d;
-    d.payload.mass = 10;
-    ElementData s = defaultElement("linear_spring");
-    s.numbers["stiffness"] = 4000;
-    s.balance.insert("preload");
-    d.original.push_back(s);
-    d.viscousDamping = 2 * 0.1 * std::sqrt(4000.0 * 10);
-    d.range = {-0.05, 0.05};
+    Design d = test::linearSpringMass(0.1);
     d.excitation = {0.001, 0.1, 100.0, 40};
     return d;
 }
@@ -120,6 +114,19 @@ Design carrella(int points = 60) {
 /// Relative frequency difference.
 double rel(double a, double b) { return std::abs(a / b - 1); }
 
+/// Both results Ok, both find a jump down and a jump up, and HB's jumps lie within `tol`
+/// (relative) of the time domain's.
+void checkJumpsAgree(const FrfResult& hb, const FrfResult& td, double tol) {
+    QCOMPARE(hb.status, Status::Ok);
+    QCOMPARE(td.status, Status::Ok);
+    QVERIFY(hb.summary.jumpDownHz && td.summary.jumpDownHz);
+    QVERIFY(hb.summary.jumpUpHz && td.summary.jumpUpHz);
+    QVERIFY2(rel(*hb.summary.jumpDownHz, *td.summary.jumpDownHz) < tol,
+             qPrintable(QString("%1 vs %2").arg(*hb.summary.jumpDownHz).arg(*td.summary.jumpDownHz)));
+    QVERIFY2(rel(*hb.summary.jumpUpHz, *td.summary.jumpUpHz) < tol,
+             qPrintable(QString("%1 vs %2").arg(*hb.summary.jumpUpHz).arg(*td.summary.jumpUpHz)));
+}
+
 /// T of the HB stable branch at f closest to `near` (linear interpolation between stable
 /// neighbours), or NaN.
 double hbStableT(const FrfResult& hb, double f, double near) {
@@ -137,6 +144,14 @@ double hbStableT(const FrfResult& hb, double f, double near) {
             best = t;
     }
     return best;
+}
+
+/// The HB branch of `m` with `harmonics` harmonics, default options otherwise.
+HbBranch traceHb(const Model& m, int harmonics) {
+    FrfOptions o;
+    o.method = FrfMethod::HarmonicBalance;
+    o.harmonics = harmonics;
+    return traceHarmonicBalance(m, statics(m), o);
 }
 
 } // namespace
@@ -201,10 +216,7 @@ private slots:
     void middleBranchExactlyUnstable() {
         // Between the two folds (in arc-length order) every point is unstable, elsewhere stable.
         const Model m = Model::build(nlvibDuffing());
-        FrfOptions o;
-        o.method = FrfMethod::HarmonicBalance;
-        o.harmonics = 5;
-        const HbBranch b = traceHarmonicBalance(m, statics(m), o);
+        const HbBranch b = traceHb(m, 5);
         QCOMPARE(b.folds.size(), std::size_t(2));
         for (std::size_t i = 0; i < b.points.size(); ++i) {
             const bool middle = i > b.folds[0].before && i <= b.folds[1].before;
@@ -221,10 +233,7 @@ private slots:
         // Start the full nonlinear equation on the HB orbit, slightly perturbed: on the middle
         // branch the perturbation grows, on the stable branches it dies out.
         const Model m = Model::build(nlvibDuffing());
-        FrfOptions o;
-        o.method = FrfMethod::HarmonicBalance;
-        o.harmonics = 9;
-        const HbBranch b = traceHarmonicBalance(m, statics(m), o);
+        const HbBranch b = traceHb(m, 9);
         QCOMPARE(b.folds.size(), std::size_t(2));
         const std::size_t mid = (b.folds[0].before + b.folds[1].before) / 2 + 1;
         // A stable point at the same frequency: the upper branch before the first fold.
@@ -267,14 +276,7 @@ private slots:
         o.method = FrfMethod::Time;
         o.frequenciesHz.clear();
         const FrfResult td = computeFrf(m, statics(m), o);
-        QCOMPARE(hb.status, Status::Ok);
-        QCOMPARE(td.status, Status::Ok);
-        QVERIFY(hb.summary.jumpDownHz && td.summary.jumpDownHz);
-        QVERIFY(hb.summary.jumpUpHz && td.summary.jumpUpHz);
-        QVERIFY2(rel(*hb.summary.jumpDownHz, *td.summary.jumpDownHz) < 2e-3,
-                 qPrintable(QString("%1 vs %2").arg(*hb.summary.jumpDownHz).arg(*td.summary.jumpDownHz)));
-        QVERIFY2(rel(*hb.summary.jumpUpHz, *td.summary.jumpUpHz) < 2e-3,
-                 qPrintable(QString("%1 vs %2").arg(*hb.summary.jumpUpHz).arg(*td.summary.jumpUpHz)));
+        checkJumpsAgree(hb, td, 2e-3);
         QVERIFY(*hb.truncation < 1e-3);
     }
 
@@ -288,14 +290,7 @@ private slots:
         Design fine = carrella(3000); // dense points: interpolation error well below 1e-3
         const Model mf = Model::build(fine);
         const FrfResult hb = computeFrf(mf, statics(mf), o);
-        QCOMPARE(hb.status, Status::Ok);
-        QCOMPARE(td.status, Status::Ok);
-        QVERIFY(hb.summary.jumpDownHz && td.summary.jumpDownHz);
-        QVERIFY(hb.summary.jumpUpHz && td.summary.jumpUpHz);
-        QVERIFY2(rel(*hb.summary.jumpDownHz, *td.summary.jumpDownHz) < 3e-3,
-                 qPrintable(QString("%1 vs %2").arg(*hb.summary.jumpDownHz).arg(*td.summary.jumpDownHz)));
-        QVERIFY2(rel(*hb.summary.jumpUpHz, *td.summary.jumpUpHz) < 3e-3,
-                 qPrintable(QString("%1 vs %2").arg(*hb.summary.jumpUpHz).arg(*td.summary.jumpUpHz)));
+        checkJumpsAgree(hb, td, 3e-3);
         int compared = 0;
         for (const FrfBranch* br : {&td.up, &td.down})
             for (std::size_t i = 0; i < br->frequencyHz.size(); ++i) {
@@ -352,12 +347,7 @@ private slots:
         const FrfResult hb = computeFrf(m, statics(m), o);
         o.method = FrfMethod::Time;
         const FrfResult td = computeFrf(m, statics(m), o);
-        QCOMPARE(td.status, Status::Ok);
-        QVERIFY(td.summary.jumpDownHz && td.summary.jumpUpHz);
-        QVERIFY2(rel(*hb.summary.jumpDownHz, *td.summary.jumpDownHz) < 3e-3,
-                 qPrintable(QString("%1 vs %2").arg(*hb.summary.jumpDownHz).arg(*td.summary.jumpDownHz)));
-        QVERIFY2(rel(*hb.summary.jumpUpHz, *td.summary.jumpUpHz) < 3e-3,
-                 qPrintable(QString("%1 vs %2").arg(*hb.summary.jumpUpHz).arg(*td.summary.jumpUpHz)));
+        checkJumpsAgree(hb, td, 3e-3);
     }
 
     void cancelAndProgress() {

@@ -39,16 +39,50 @@ inline Design driverSeatWithMagnets() {
     return d;
 }
 
-/// 10 kg on a 4000 N/m spring (fn = √(k/m)/2π = 3.183 Hz), vertical, damping ratio ζ,
-/// range ±0.05 m: the linear design of closed-form checks.
-inline Design linearSpringMass(double zeta) {
+/// 10 kg on a `stiffness` spring whose preload is "balance" (at 4000 N/m fn = √(k/m)/2π =
+/// 3.183 Hz), vertical, damping ratio ζ, range ±0.05 m: the linear design of closed-form checks.
+inline Design linearSpringMass(double zeta, double stiffness = 4000) {
     Design d;
     d.payload.mass = 10;
     ElementData s = defaultElement("linear_spring");
-    s.numbers["stiffness"] = 4000;
+    s.numbers["stiffness"] = stiffness;
     d.original.push_back(s);
-    d.viscousDamping = 2 * zeta * std::sqrt(4000.0 * 10);
+    d.viscousDamping = 2 * zeta * std::sqrt(stiffness * 10);
     d.range = {-0.05, 0.05};
+    return d;
+}
+
+/// A linear spring of `stiffness` with a fixed `preload` (no "balance").
+inline ElementData fixedSpring(double stiffness, double preload = 0) {
+    ElementData s = defaultElement("linear_spring");
+    s.numbers = {{"stiffness", stiffness}, {"preload", preload}};
+    s.balance.clear();
+    return s;
+}
+
+/// `mass` moving horizontally (no weight on the coordinate) on fixedSpring(stiffness).
+inline Design horizontalOnSpring(double mass, double stiffness) {
+    Design d;
+    d.payload.mass = mass;
+    d.payload.orientation = Orientation::Horizontal;
+    d.original.push_back(fixedSpring(stiffness));
+    return d;
+}
+
+/// `mass` on a pendulum of `length`, horizontal orientation, range ±`range`: in translation
+/// the bob's horizontal offset, in rotation the angle with the arm equal to the length.
+inline Design pendulumDesign(double mass, double length, double range,
+                             Coordinate coordinate = Coordinate::Translation) {
+    Design d;
+    d.payload.mass = mass;
+    d.payload.coordinate = coordinate;
+    d.payload.orientation = Orientation::Horizontal;
+    if (coordinate == Coordinate::Rotation)
+        d.payload.arm = length;
+    ElementData p = defaultElement("pendulum");
+    p.numbers["length"] = length;
+    d.original.push_back(p);
+    d.range = {-range, range};
     return d;
 }
 
