@@ -7,6 +7,7 @@
 #include "ComfortView.h"
 #include "MainWindow.h"
 #include "Project.h"
+#include "WindowFixture.h"
 #include "docks/ComfortDock.h"
 #include "model/Model.hpp"
 #include "report/ReportWriter.h"
@@ -52,9 +53,7 @@ class TestComfortView : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase() {
-        QCoreApplication::setOrganizationName("IsolabTest");
-        QCoreApplication::setApplicationName("test_comfort_view");
-        QStandardPaths::setTestModeEnabled(true);
+        windowfixture::isolateSettings("test_comfort_view");
     }
 
     /// A new window shows the transmissibility tab first, and the comfort tab's title has no

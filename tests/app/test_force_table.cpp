@@ -3,6 +3,7 @@
 #include "GuiDriver.h"
 #include "MainWindow.h"
 #include "Project.h"
+#include "WindowFixture.h"
 #include "docks/DesignTreeDock.h"
 #include "docks/ForceTableDialog.h"
 #include "docks/ParameterDock.h"
@@ -28,10 +29,8 @@ class TestForceTable : public QObject {
     }
     /// driver-seat with a force table added, its panel shown and its editor opened by a click.
     static ForceTableDialog* openEditor(MainWindow& w) {
-        w.resize(1400, 900);
-        w.show();
-        w.activateWindow();
-        if (!QTest::qWaitForWindowActive(&w) || !w.openFile("example:driver-seat", true))
+        if (!windowfixture::showExample(w, windowfixture::kWorkbench,
+                                        QStringLiteral("example:driver-seat"), true))
             return nullptr;
         w.designTree()->addElement(true, "force_table");
         QCoreApplication::processEvents();

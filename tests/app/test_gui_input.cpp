@@ -3,6 +3,7 @@
 #include "GuiDriver.h"
 #include "MainWindow.h"
 #include "Project.h"
+#include "WindowFixture.h"
 #include "docks/DesignTreeDock.h"
 #include "docks/ParameterDock.h"
 #include "model/ParamPath.hpp"
@@ -25,13 +26,11 @@ class TestGuiInput : public QObject {
     static double param(const MainWindow& w, const char* path) {
         return getParameter(w.project()->committedDesign(), path);
     }
-    static void showDriverSeat(MainWindow& w) {
-        w.resize(1400, 900);
-        w.show();
-        w.activateWindow();
-        QVERIFY(QTest::qWaitForWindowActive(&w));
-        QVERIFY(w.openFile("example:driver-seat", true));
+    [[nodiscard]] static bool showDriverSeat(MainWindow& w) {
+        const bool shown = windowfixture::showExample(w, windowfixture::kWorkbench,
+                                                      QStringLiteral("example:driver-seat"), true);
         QCoreApplication::processEvents();
+        return shown;
     }
     /// Selects an element in the design tree by clicking its row.
     static void clickElement(MainWindow& w, const QString& name) {
@@ -48,7 +47,7 @@ private slots:
     // the spin box's own editingFinished).
     void enterInSpinBoxCommits() {
         MainWindow w;
-        showDriverSeat(w);
+        QVERIFY(showDriverSeat(w));
         clickElement(w, "oblique springs");
         ParameterDock* pd = w.parameterDock();
         QDoubleSpinBox* spin = pd->spinBox("added[0].stiffness");
@@ -80,7 +79,7 @@ private slots:
     // heap use after free here; the item identity check fails on it in any build.
     void checkBoxTogglesElementInPlace() {
         MainWindow w;
-        showDriverSeat(w);
+        QVERIFY(showDriverSeat(w));
         QTreeWidget* tree = w.designTree()->tree();
         QTreeWidgetItem* item = findItem(tree, "seat spring");
         QVERIFY(item);
@@ -111,7 +110,7 @@ private slots:
     // Item 6: a negative value where only positive ones make sense is refused with the reason.
     void negativeValueRefusedWithReason() {
         MainWindow w;
-        showDriverSeat(w);
+        QVERIFY(showDriverSeat(w));
         clickElement(w, "oblique springs");
         ParameterDock* pd = w.parameterDock();
         typeInto(pd->spinBox("added[0].span"), "-5", Qt::Key_Tab);
@@ -131,7 +130,7 @@ private slots:
     // Item 6: 1e99 is refused with the reason, not clamped to 1e15 and saved as 1e18.
     void hugeValueRefusedNotClamped() {
         MainWindow w;
-        showDriverSeat(w);
+        QVERIFY(showDriverSeat(w));
         clickElement(w, "oblique springs");
         ParameterDock* pd = w.parameterDock();
         typeInto(pd->spinBox("added[0].stiffness"), "1e99", Qt::Key_Return);
@@ -150,7 +149,7 @@ private slots:
     // text stays in the field so nothing is lost.
     void brokenExpressionRefused() {
         MainWindow w;
-        showDriverSeat(w);
+        QVERIFY(showDriverSeat(w));
         w.designTree()->addElement(true, "expression");
         QCoreApplication::processEvents();
         const int steps = w.project()->undoStack()->count();
@@ -206,7 +205,7 @@ private slots:
     // Item 15: a long element name is not clipped in the Name field.
     void longNameFitsTheNameField() {
         MainWindow w;
-        showDriverSeat(w);
+        QVERIFY(showDriverSeat(w));
         clickElement(w, "oblique springs");
         ParameterDock* pd = w.parameterDock();
         const QString name = QStringLiteral("oblique springs, front pair under the seat");
@@ -227,7 +226,7 @@ private slots:
     // Item 17: Tab from the design tree reaches the parameter panel.
     void tabReachesTheParameterPanel() {
         MainWindow w;
-        showDriverSeat(w);
+        QVERIFY(showDriverSeat(w));
         clickElement(w, "oblique springs");
         QTreeWidget* tree = w.designTree()->tree();
         QCOMPARE(QApplication::focusWidget(), static_cast<QWidget*>(tree));

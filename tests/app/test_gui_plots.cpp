@@ -10,6 +10,7 @@
 #include "SweepView.h"
 #include "TransmissibilityView.h"
 #include "Units.h"
+#include "WindowFixture.h"
 #include "docks/AnalysisDocks.h"
 #include "model/ParamPath.hpp"
 
@@ -32,9 +33,7 @@ namespace {
 
 std::unique_ptr<MainWindow> openShown(const QString& example) {
     auto w = std::make_unique<MainWindow>();
-    w->resize(1400, 900);
-    w->show();
-    if (!QTest::qWaitForWindowExposed(w.get()) || !w->openFile(example, true))
+    if (!windowfixture::showExample(*w, windowfixture::kWorkbench, example))
         return nullptr;
     // The time-domain sweep is not what these tests look at: keep them fast.
     w->analysisDocks()->expensiveRunner()->setTimeDomainEnabled(false);
@@ -105,8 +104,7 @@ private slots:
         QVERIFY(w);
         PotentialEditor* ed = w->potentialEditor();
         QWidget* s = ed->plot();
-        const QPoint p0 = ed->handlePixel(0).toPoint();
-        QTest::mousePress(s, Qt::LeftButton, Qt::NoModifier, p0);
+        const QPoint p0 = windowfixture::pressHandle(ed);
         QTest::mouseMove(s, p0 + QPoint(0, 40));
         const double k40 = param(*w, "added[0].stiffness");
         QTest::mouseMove(s, p0 + QPoint(0, 41));
@@ -182,8 +180,7 @@ private slots:
         QVERIFY(w);
         PotentialEditor* ed = w->potentialEditor();
         QWidget* s = ed->plot();
-        const QPoint p0 = ed->handlePixel(0).toPoint();
-        QTest::mousePress(s, Qt::LeftButton, Qt::NoModifier, p0);
+        const QPoint p0 = windowfixture::pressHandle(ed);
         int side = 0, bistableMoves = 0, lastBistable = 0;
         QStringList trace;
         for (int dy = 4; dy <= 240; dy += 4) {

@@ -12,6 +12,7 @@
 #include "ResultsPanel.h"
 #include "SweepView.h"
 #include "TransmissibilityView.h"
+#include "WindowFixture.h"
 #include "docks/AnalysisDocks.h"
 #include "model/Model.hpp"
 #include "model/ParamPath.hpp"
@@ -68,9 +69,7 @@ class TestViews : public QObject {
 
 private slots:
     void initTestCase() {
-        QCoreApplication::setOrganizationName("IsolabTest");
-        QCoreApplication::setApplicationName("test_views");
-        QStandardPaths::setTestModeEnabled(true);
+        windowfixture::isolateSettings("test_views");
     }
 
     void combinedCurveEqualsCore() {

@@ -7,6 +7,7 @@
 #include "MainWindow.h"
 #include "PotentialEditor.h"
 #include "Project.h"
+#include "WindowFixture.h"
 #include "ProjectFile.h"
 #include "ResultsPanel.h"
 #include "docks/AnalysisDocks.h"
@@ -33,6 +34,7 @@
 #include <functional>
 
 using namespace isolab;
+using namespace windowfixture;
 
 namespace {
 
@@ -81,18 +83,13 @@ class TestWindow : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase() {
-        QStandardPaths::setTestModeEnabled(true);
-        QCoreApplication::setOrganizationName("IsolabTest");
-        QCoreApplication::setApplicationName("isolab-test-window");
+        windowfixture::isolateSettings("isolab-test-window");
     }
     void init() { clearSettings(); }
 
     void usableAt1024x700() {
         MainWindow w;
-        QVERIFY(w.openFile("example:driver-seat", true));
-        w.resize(1024, 700);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(showExample(w, {1024, 700}));
         QTest::qWait(50);
         const QSize min = w.minimumSizeHint().expandedTo(w.minimumSize());
         QVERIFY2(min.width() <= 1024 && min.height() <= 700,
@@ -110,10 +107,7 @@ private slots:
 
     void longResultTextWraps() {
         MainWindow w;
-        QVERIFY(w.openFile("example:driver-seat", true));
-        w.resize(1024, 700);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(showExample(w, {1024, 700}));
         QTest::qWait(50);
         const int treeWidth = w.designTree()->width();
         // Far too much negative stiffness: no stable equilibrium, and a long reason why.
@@ -215,14 +209,9 @@ private slots:
 
     void undoTextNamesElementAndParameter() {
         MainWindow w;
-        w.resize(1400, 900);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(w.openFile("example:driver-seat", true));
+        QVERIFY(showExample(w));
         PotentialEditor* ed = w.potentialEditor();
-        ed->plot()->replot();
-        const QPoint p0 = ed->handlePixel(0).toPoint();
-        QTest::mousePress(ed->plot(), Qt::LeftButton, Qt::NoModifier, p0);
+        const QPoint p0 = pressHandle(ed);
         QTest::mouseMove(ed->plot(), p0 + QPoint(0, 20));
         QTest::mouseRelease(ed->plot(), Qt::LeftButton, Qt::NoModifier, p0 + QPoint(0, 20));
         QCOMPARE(w.project()->undoStack()->count(), 1);
@@ -246,19 +235,14 @@ private slots:
 
     void timeDomainIsNotRestartedForNothing() {
         MainWindow w;
-        w.resize(1400, 900);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(w.openFile("example:driver-seat", true));
+        QVERIFY(showExample(w));
         ExpensiveRunner* runner = w.analysisDocks()->expensiveRunner();
         QTRY_VERIFY_WITH_TIMEOUT(runner->timeResult() != nullptr, 60000);
         const int jobs = runner->jobsStarted();
 
         // A drag cancelled with Esc: the design is back as it was.
         PotentialEditor* ed = w.potentialEditor();
-        ed->plot()->replot();
-        const QPoint p0 = ed->handlePixel(0).toPoint();
-        QTest::mousePress(ed->plot(), Qt::LeftButton, Qt::NoModifier, p0);
+        const QPoint p0 = pressHandle(ed);
         QTest::mouseMove(ed->plot(), p0 + QPoint(0, 30));
         QVERIFY(w.project()->isPreviewing());
         QTest::keyClick(ed->plot(), Qt::Key_Escape);

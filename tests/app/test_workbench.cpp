@@ -8,6 +8,7 @@
 #include "ProjectFile.h"
 #include "ResultsPanel.h"
 #include "Units.h"
+#include "WindowFixture.h"
 #include "docks/DesignTreeDock.h"
 #include "docks/ParameterDock.h"
 #include "model/ParamPath.hpp"
@@ -20,6 +21,7 @@
 #include <qcustomplot.h>
 
 using namespace isolab;
+using namespace windowfixture;
 
 class TestWorkbench : public QObject {
     Q_OBJECT
@@ -31,10 +33,7 @@ private slots:
 
     void dragHandleChangesParameterWithOneUndoStep() {
         MainWindow w;
-        w.resize(1400, 900);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QVERIFY(w.openFile("example:driver-seat", true));
+        QVERIFY(showExample(w));
         QCoreApplication::processEvents();
         PotentialEditor* ed = w.potentialEditor();
         QCOMPARE(ed->handles().size(), 1);
