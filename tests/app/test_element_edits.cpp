@@ -6,6 +6,7 @@
 #include "docks/DesignTreeDock.h"
 #include "docks/ParameterDock.h"
 #include "model/Model.hpp"
+#include "support/Designs.h"
 
 #include <QComboBox>
 #include <QLineEdit>
@@ -47,29 +48,6 @@ void clickToolbar(MainWindow& w, const QString& text) {
             return;
         }
     QFAIL(qPrintable("no toolbar action " + text));
-}
-
-// 1 kg on a 100 N/m spring (preload balanced); added: a soft spring in series with `second`.
-Design seriesDesign(const ElementData& second) {
-    Design d;
-    d.payload.mass = 1.0;
-    d.range = {-0.01, 0.01};
-    ElementData k = defaultElement("linear_spring");
-    k.name = "main spring";
-    k.numbers["stiffness"] = 100;
-    k.balance = {"preload"};
-    k.numbers.erase("preload");
-    d.original.push_back(k);
-    ElementData s;
-    s.type = "series";
-    s.name = "chain";
-    ElementData a = defaultElement("linear_spring");
-    a.numbers["stiffness"] = 50;
-    a.numbers["preload"] = 0;
-    a.balance.clear();
-    s.children = {a, second};
-    d.added.push_back(s);
-    return d;
 }
 
 // Opens a design that builds and selects its series "chain" in the tree.
@@ -150,14 +128,10 @@ private slots:
 
     // A series child's choice (the magnets' arrangement) was written onto the series itself.
     void seriesChildChoiceIsTheChilds() {
-        ElementData m = defaultElement("magnets");
-        m.numbers["gap"] = 0.05;
         // Weak magnets: either arrangement leaves the chain and the total potential convex.
-        m.numbers["moment_payload"] = 0.1;
-        m.numbers["moment_fixed"] = 0.1;
-        m.choices["arrangement"] = "repel";
+        const ElementData m = test::magnetPair(0.1, 0.05, "repel");
         MainWindow w;
-        openChain(w, seriesDesign(m));
+        openChain(w, test::springOverSeriesChain(m));
         const auto combos = w.parameterDock()->findChildren<QComboBox*>();
         QComboBox* arrangement = nullptr;
         for (QComboBox* c : combos)
@@ -184,7 +158,7 @@ private slots:
         x.expression = "0.5*k*q^2";
         x.constants = {{"k", 80.0}};
         MainWindow w;
-        openChain(w, seriesDesign(x));
+        openChain(w, test::springOverSeriesChain(x));
         QLineEdit* energy = w.parameterDock()->textField(tr("Energy U(q)"));
         QVERIFY(energy);
         typeInto(energy, "0.25*k*q^2");

@@ -7,6 +7,7 @@
 #include "analysis/Statics.hpp"
 #include "model/Catalogue.hpp"
 #include "model/Model.hpp"
+#include "support/Designs.h"
 
 #include <QtTest>
 
@@ -17,30 +18,8 @@ using namespace isolab;
 
 class TestPeriodSeriesMagnets : public QObject {
     Q_OBJECT
-    static Design design() {
-        Design d;
-        d.payload.mass = 1.0;
-        d.range = {-0.01, 0.01};
-        ElementData k = defaultElement("linear_spring");
-        k.numbers["stiffness"] = 100;
-        k.numbers.erase("preload");
-        k.balance = {"preload"};
-        d.original.push_back(k);
-        ElementData a = defaultElement("linear_spring");
-        a.numbers["stiffness"] = 50;
-        a.numbers["preload"] = 0;
-        a.balance.clear();
-        ElementData m = defaultElement("magnets");
-        m.numbers["moment_payload"] = 1.0;
-        m.numbers["moment_fixed"] = 1.0;
-        m.numbers["gap"] = 0.05;
-        m.choices["arrangement"] = "attract";
-        ElementData s;
-        s.type = "series";
-        s.children = {a, m};
-        d.added.push_back(s);
-        return d;
-    }
+    // The chain of a 50 N/m spring and attracting magnets (K(0) = −15.4 N/m).
+    static Design design() { return test::springOverSeriesChain(test::magnetPair(1.0, 0.05, "attract")); }
 private slots:
     void endsAndAgreesWithTheLinearLimit() {
         const Model model = Model::build(design());

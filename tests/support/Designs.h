@@ -60,6 +60,34 @@ inline ElementData fixedSpring(double stiffness, double preload = 0) {
     return s;
 }
 
+/// 1 kg on a 100 N/m spring (preload "balance", named "main spring"), range ±0.01 m; added: a
+/// series "chain" of a 50 N/m spring and `second` (thesis ch. 6).
+inline Design springOverSeriesChain(const ElementData& second) {
+    Design d;
+    d.payload.mass = 1.0;
+    d.range = {-0.01, 0.01};
+    ElementData k = defaultElement("linear_spring");
+    k.name = "main spring";
+    k.numbers["stiffness"] = 100;
+    k.balance = {"preload"};
+    k.numbers.erase("preload");
+    d.original.push_back(k);
+    ElementData s;
+    s.type = "series";
+    s.name = "chain";
+    s.children = {fixedSpring(50), second};
+    d.added.push_back(s);
+    return d;
+}
+
+/// Coaxial magnets of equal moments `moment` (A·m²) and gap `gap`, "attract" or "repel".
+inline ElementData magnetPair(double moment, double gap, const char* arrangement) {
+    ElementData m = defaultElement("magnets");
+    m.numbers = {{"moment_payload", moment}, {"moment_fixed", moment}, {"gap", gap}};
+    m.choices = {{"arrangement", arrangement}};
+    return m;
+}
+
 /// `mass` moving horizontally (no weight on the coordinate) on fixedSpring(stiffness).
 inline Design horizontalOnSpring(double mass, double stiffness) {
     Design d;
