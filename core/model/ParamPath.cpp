@@ -75,9 +75,9 @@ double getParameter(const Design& d, const std::string& path) {
         return *v;
     if (owner->balance.count(key))
         throw DesignError(path, "is \"balance\": its value is solved when the design is built");
-    // `copy` gained the key if it was missing: then the table default is the value.
-    Design probe = d;
-    if (!elementOf(probe, path).element->numbers.count(key))
+    // `copy` gained the key if it was missing: then the table default is the value. (locate
+    // has validated the path: the element is there in `d` too.)
+    if (!findElement(d, splitElementPath(path)->element)->numbers.count(key))
         return findElementType(owner->type)->param(key)->defaultValue;
     return *v;
 }
