@@ -7,6 +7,7 @@
 #include "ResultsPanel.h"
 #include "SweepView.h"
 #include "TransmissibilityView.h"
+#include "Units.h"
 #include "model/Model.hpp"
 
 #include <QDockWidget>
@@ -64,7 +65,8 @@ AnalysisDocks::AnalysisDocks(QMainWindow* window, Project* project, AnalysisRunn
     m_window->tabifyDockWidget(t, f);
     m_window->tabifyDockWidget(f, s);
     t->raise();
-    m_window->resizeDocks({t}, {330}, Qt::Vertical);
+    // Room for the transmissibility and the stroke under it.
+    m_window->resizeDocks({t}, {450}, Qt::Vertical);
 
     m_statusLabel = new QLabel(m_window);
     m_statusProgress = new QProgressBar(m_window);
@@ -94,6 +96,30 @@ AnalysisDocks::AnalysisDocks(QMainWindow* window, Project* project, AnalysisRunn
             return;
         d.excitation.points = n;
         m_project->editDesign(d, tr("Frequency points %1").arg(n));
+    });
+    connect(m_trans, &TransmissibilityView::harmonicsEdited, this, [this](int n) {
+        Design d = m_project->committedDesign();
+        if (d.excitation.harmonics == n)
+            return;
+        d.excitation.harmonics = n;
+        m_project->editDesign(d, tr("Harmonics %1").arg(n));
+    });
+    connect(m_trans, &TransmissibilityView::kindEdited, this, [this](ExcitationKind kind) {
+        Design d = m_project->committedDesign();
+        if (d.excitation.kind == kind)
+            return;
+        d.excitation.kind = kind;
+        // A force excitation needs an amplitude: the first time, the force that deflects the
+        // isolator statically by the base amplitude (F0 = K·Y), so both excitations start with
+        // comparable strokes.
+        if (kind == ExcitationKind::Force && !(d.excitation.force > 0)) {
+            double k = 0;
+            if (m_cheap && m_cheap->statics.operatingPoint)
+                k = m_cheap->statics.operatingPoint->stiffness;
+            d.excitation.force = units::roundSignificant(k > 0 ? k * d.excitation.amplitude : 1.0, 2);
+        }
+        m_project->editDesign(d, kind == ExcitationKind::Force ? tr("Force excitation")
+                                                               : tr("Base excitation"));
     });
     connect(m_trans, &TransmissibilityView::evaluationFrequencyChanged, this, [this] { updateRows(); });
     connect(m_trans, &TransmissibilityView::timeDomainToggled, m_runner,
@@ -190,6 +216,7 @@ void AnalysisDocks::onCheap(const std::shared_ptr<const CheapResults>& r) {
         }
     }
     m_trans->setLinear(m_linearOriginal, m_linear, reason);
+    updateHarmonicBalance();
     if (!m_project->isPreviewing())
         m_sweep->setDesign(m_project->committedDesign());
     // Free response: synchronous, but not one of the cheap views that follow a drag (SPEC §5):
@@ -202,6 +229,40 @@ void AnalysisDocks::onCheap(const std::shared_ptr<const CheapResults>& r) {
         updateFree();
     }
     updateRows();
+}
+
+void AnalysisDocks::updateHarmonicBalance() {
+    m_hb.reset();
+    QString reason;
+    std::optional<double> limit;
+    QString what;
+    const CheapResults* r = m_cheap.get();
+    if (r && r->model && r->statics.operatingPoint) {
+        QElapsedTimer clock;
+        clock.start();
+        FrfOptions o;
+        o.method = FrfMethod::HarmonicBalance;
+        o.harmonics = r->model->design().excitation.harmonics;
+        try {
+            m_hb = harmonicBalanceFrf(*r->model, r->statics, o);
+        } catch (const std::exception& e) {
+            reason = tr("harmonic balance: %1").arg(QString::fromUtf8(e.what()));
+        }
+        m_hbMs = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
+        // The stroke the design allows: the well's escape, or the end of the range if nearer.
+        const Design& d = r->model->design();
+        const double q = r->statics.operatingPoint->q;
+        const double toEnd = std::min(q - d.range[0], d.range[1] - q);
+        limit = toEnd;
+        what = tr("end of range");
+        if (r->statics.well && r->statics.well->escapeAmplitude > 0 &&
+            r->statics.well->escapeAmplitude < toEnd && !r->statics.well->barrierIsRangeEnd) {
+            limit = r->statics.well->escapeAmplitude;
+            what = tr("escape");
+        }
+    }
+    m_trans->setStrokeLimit(limit, what);
+    m_trans->setHarmonicBalance(m_hb, reason);
 }
 
 void AnalysisDocks::updateFree() {
@@ -263,33 +324,58 @@ void AnalysisDocks::updateRows() {
     if (!m_results)
         return;
     const QString none = QStringLiteral("—");
-    // Peak T: linear exact; the time-domain peak (up sweep, the resonant branch) when known.
-    // Short values: the panel does not wrap and a long row widens the whole right column.
-    QString peak = none, peakTime = none;
+    // Peak T: linear exact; the harmonic balance's (stable points) and the time domain's beside
+    // it. Short values: the panel does not wrap and a long row widens the whole right column.
+    QString peak = none, peakHb = none, jumpsHb = none;
     if (m_linear && m_linear->summary.peakTransmissibility)
         peak = tr("%1 at %2").arg(num(*m_linear->summary.peakTransmissibility),
                                   hz(m_linear->summary.peakFrequencyHz.value_or(0)));
-    if (m_time && m_time->frf.summary.peakTransmissibility)
-        peakTime = tr("%1 at %2").arg(num(*m_time->frf.summary.peakTransmissibility),
-                                      hz(m_time->frf.summary.peakFrequencyHz.value_or(0)));
-    m_results->setExtraRow(QStringLiteral("peakT"), tr("Peak T (linear)"), peak);
-    m_results->setExtraRow(QStringLiteral("peakTtime"), tr("Peak T (time)"), peakTime);
-
-    QString jumps;
+    auto jumpText = [&](const FrfSummary& s) {
+        if (!s.jumpDownHz && !s.jumpUpHz)
+            return tr("none in range");
+        return tr("↓ %1, ↑ %2").arg(s.jumpDownHz ? hz(*s.jumpDownHz) : none,
+                                   s.jumpUpHz ? hz(*s.jumpUpHz) : none);
+    };
+    QString stroke = none;
+    if (m_hb) {
+        const FrfSummary& s = m_hb->summary;
+        if (s.peakTransmissibility)
+            peakHb = tr("%1 at %2").arg(num(*s.peakTransmissibility), hz(s.peakFrequencyHz.value_or(0)));
+        jumpsHb = m_hb->status == Status::Ok || m_hb->status == Status::Unbounded
+                      ? jumpText(s)
+                      : QString::fromStdString(m_hb->reason.empty() ? statusSentence(m_hb->status)
+                                                                    : m_hb->reason);
+        // The stroke at the peak: the stable point of the largest T.
+        const FrfBranch& b = m_hb->up;
+        std::optional<std::size_t> at;
+        for (std::size_t i = 0; i < b.transmissibility.size() && i < b.responseAmplitude.size(); ++i)
+            if ((i >= b.stable.size() || b.stable[i]) &&
+                (!at || b.transmissibility[i] > b.transmissibility[*at]))
+                at = i;
+        if (at && m_cheap && m_cheap->model)
+            stroke = units::format(b.responseAmplitude[*at],
+                                   units::forCoordinate(m_cheap->model->design().payload.coordinate), 3);
+    }
+    QString time;
     if (!m_runner->timeDomainEnabled())
-        jumps = tr("time domain off");
+        time = tr("off");
     else if (!m_time)
-        jumps = m_runner->isBusy() ? tr("computing…") : none;
+        time = m_runner->isBusy() ? tr("computing…") : none;
     else if (m_time->frf.status != Status::Ok)
-        jumps = QString::fromStdString(m_time->frf.reason.empty() ? statusSentence(m_time->frf.status)
-                                                                  : m_time->frf.reason);
-    else if (!m_time->frf.summary.jumpDownHz && !m_time->frf.summary.jumpUpHz)
-        jumps = tr("none in range");
-    else
-        jumps = tr("↓ %1, ↑ %2")
-                    .arg(m_time->frf.summary.jumpDownHz ? hz(*m_time->frf.summary.jumpDownHz) : none,
-                         m_time->frf.summary.jumpUpHz ? hz(*m_time->frf.summary.jumpUpHz) : none);
-    m_results->setExtraRow(QStringLiteral("jumps"), tr("Jump frequencies"), jumps);
+        time = QString::fromStdString(m_time->frf.reason.empty() ? statusSentence(m_time->frf.status)
+                                                                 : m_time->frf.reason);
+    const bool timeOk = m_time && m_time->frf.status == Status::Ok;
+    QString peakTime = timeOk && m_time->frf.summary.peakTransmissibility
+                           ? tr("%1 at %2").arg(num(*m_time->frf.summary.peakTransmissibility),
+                                                hz(m_time->frf.summary.peakFrequencyHz.value_or(0)))
+                           : (time.isEmpty() ? none : time);
+    m_results->setExtraRow(QStringLiteral("peakT"), tr("Peak T (linear)"), peak);
+    m_results->setExtraRow(QStringLiteral("peakThb"), tr("Peak T (harmonic balance)"), peakHb);
+    m_results->setExtraRow(QStringLiteral("peakTtime"), tr("Peak T (time domain)"), peakTime);
+    m_results->setExtraRow(QStringLiteral("strokePeak"), tr("Stroke at the peak"), stroke);
+    m_results->setExtraRow(QStringLiteral("jumpsHb"), tr("Jumps (harmonic balance)"), jumpsHb);
+    m_results->setExtraRow(QStringLiteral("jumps"), tr("Jumps (time domain)"),
+                           timeOk ? jumpText(m_time->frf.summary) : (time.isEmpty() ? none : time));
 
     QString onset = none;
     if (m_linear && m_linear->summary.isolationOnsetHz)

@@ -48,11 +48,16 @@ public:
     const std::optional<FrfResult>& linearOriginal() const { return m_linearOriginal; }
     /// Wall time of the last synchronous free-response computation (both systems), ms.
     double freeResponseMs() const { return m_freeMs; }
+    /// The harmonic-balance branch shown, and the wall time of its last computation (ms).
+    const std::optional<FrfResult>& harmonicBalance() const { return m_hb; }
+    double harmonicBalanceMs() const { return m_hbMs; }
 
 private:
     void onCheap(const std::shared_ptr<const CheapResults>& r);
     void onTime(const std::shared_ptr<const TimeFrfRun>& run);
     void updateFree();
+    /// The harmonic-balance branch of the combined system: a cheap result, on every change.
+    void updateHarmonicBalance();
     void updateRows();
     void showStatus(const QString& text, double fraction);
 
@@ -68,7 +73,8 @@ private:
     QProgressBar* m_statusProgress;
 
     std::shared_ptr<const CheapResults> m_cheap;
-    std::optional<FrfResult> m_linear, m_linearOriginal;
+    std::optional<FrfResult> m_linear, m_linearOriginal, m_hb;
+    double m_hbMs = 0;
     std::shared_ptr<const TimeFrfRun> m_time;
     double m_freeMs = 0;
     bool m_freeDeferred = false;

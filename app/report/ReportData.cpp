@@ -57,6 +57,16 @@ void dynamics(SystemResults& s, const ReportOptions& o, double initial, double d
     } catch (const std::exception& e) {
         notes << QStringLiteral("%1: linear transmissibility: %2").arg(who, e.what());
     }
+    try {
+        FrfOptions ho;
+        ho.method = FrfMethod::HarmonicBalance;
+        ho.harmonics = m.design().excitation.harmonics;
+        s.hb = harmonicBalanceFrf(m, st, ho);
+        if (s.hb->status != Status::Unbounded) // unbounded is a finding, shown in the table
+            noteStatus(notes, who, QStringLiteral("harmonic balance"), *s.hb);
+    } catch (const std::exception& e) {
+        notes << QStringLiteral("%1: harmonic balance: %2").arg(who, e.what());
+    }
     if (o.timeDomain) {
         try {
             fo.method = FrfMethod::Time;

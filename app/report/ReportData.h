@@ -34,6 +34,7 @@ struct ReportOptions {
 struct SystemResults {
     CheapResults cheap;       ///< model, curves, statics, fn vs amplitude, fn at excitation
     std::optional<FrfResult> linear;
+    std::optional<FrfResult> hb; ///< harmonic balance over f_min … f_max (its own steps)
     std::optional<FrfResult> time;
     std::optional<FreeResponse> free;
     double freeInitial = 0;   ///< initial displacement of the free response (from q_op)

@@ -73,21 +73,31 @@ Figure transmissibility(const ReportData& d, int w, int h) {
     v->resize(w, h);
     v->setExcitation(d.design.excitation, d.design.payload.coordinate);
     v->setLinear(two ? d.original.linear : std::nullopt, d.combined.linear);
+    v->setHarmonicBalance(d.combined.hb);
     if (d.combined.time)
         v->setTime(*d.combined.time);
     else
         v->clearTime();
     QCustomPlot* plt = v->plot();
     const auto qu = units::forCoordinate(d.design.payload.coordinate);
-    QString cap = QObject::tr("Base-excitation transmissibility of the absolute displacement");
-    cap += two ? QObject::tr(": original system alone and combined isolator, linearised at the "
-                             "operating point (closed form)")
-               : QObject::tr(", linearised at the operating point (closed form)");
+    const bool force = d.design.excitation.kind == ExcitationKind::Force;
+    QString cap = force ? QObject::tr("Force transmissibility |F_T|/F0 (a harmonic force F0 = %1 on "
+                                      "the payload, base fixed)")
+                              .arg(units::format(d.design.excitation.force,
+                                                 units::forQuantity(Quantity::Force,
+                                                                    d.design.payload.coordinate)))
+                        : QObject::tr("Base-excitation transmissibility of the absolute "
+                                      "displacement at Y = %1")
+                              .arg(units::format(d.design.excitation.amplitude, qu));
+    cap += two ? QObject::tr(": original system alone, linearised (closed form); the combined "
+                             "isolator linearised (thin)")
+               : QObject::tr(": linearised at the operating point (thin)");
+    if (d.combined.hb)
+        cap += QObject::tr(" and by harmonic balance (stable solid, unstable dashed, folds marked "
+                           "with their jumps)");
     if (d.combined.time)
-        cap += QObject::tr(", and the %1 stepped-sine time-domain response sweeping up and down "
-                           "at base amplitude Y = %2")
-                   .arg(two ? QObject::tr("combined isolator's") : QObject::tr("nonlinear"),
-                        units::format(d.design.excitation.amplitude, qu));
+        cap += QObject::tr("; the stepped-sine time domain sweeping up and down drawn over it as "
+                           "its check (triangles)");
     cap += QStringLiteral(".");
     return fromView(std::move(v), plt, cap, w, h);
 }

@@ -315,13 +315,38 @@ HtmlTable resultsTable(const ReportData& d, int section) {
         return QStringLiteral("%1<br>%2<br>%3")
             .arg(fmt(k->k1, unit(f1)), fmt(k->k2, unit(f2)), fmt(k->k3, unit(f3)));
     });
-    add(QStringLiteral("Peak transmissibility (linear)"),
-        [&](const SystemResults& s) { return peakText(s.linear); });
+    // A force excitation: T is the force transmissibility |F_T|/F0 (SPEC §1.3).
+    const bool force = d.design.excitation.kind == ExcitationKind::Force;
+    const QString peakT = force ? QStringLiteral("Peak force transmissibility")
+                                : QStringLiteral("Peak transmissibility");
+    add(peakT + QStringLiteral(" (linear)"), [&](const SystemResults& s) { return peakText(s.linear); });
+    add(peakT + QStringLiteral(" (harmonic balance)"),
+        [&](const SystemResults& s) { return peakText(s.hb); });
+    add(QStringLiteral("Jumps down ↓, up ↑ (harmonic balance)"), [&](const SystemResults& s) {
+        if (!s.hb)
+            return kDash;
+        if (s.hb->status == Status::Unbounded)
+            return QStringLiteral("unbounded: the resonant branch does not turn back in range");
+        return QStringLiteral("%1, %2").arg(jumpText(s.hb, s.hb->summary.jumpDownHz),
+                                            jumpText(s.hb, s.hb->summary.jumpUpHz));
+    });
+    add(QStringLiteral("Stroke at the peak (harmonic balance)"), [&](const SystemResults& s) {
+        if (!s.hb)
+            return kDash;
+        // The stable point of the largest T.
+        const FrfBranch& b = s.hb->up;
+        std::optional<std::size_t> at;
+        for (std::size_t i = 0; i < b.transmissibility.size() && i < b.responseAmplitude.size(); ++i)
+            if ((i >= b.stable.size() || b.stable[i]) &&
+                (!at || b.transmissibility[i] > b.transmissibility[*at]))
+                at = i;
+        return at ? fmt(b.responseAmplitude[*at], qu) : kDash;
+    });
     add(QStringLiteral("Isolation onset T &lt; 1 (linear)"), [&](const SystemResults& s) {
         return s.linear ? hzText(s.linear->summary.isolationOnsetHz) : kDash;
     });
     if (d.options.timeDomain) {
-        add(QStringLiteral("Peak transmissibility (time domain)"),
+        add(peakT + QStringLiteral(" (time domain)"),
             [&](const SystemResults& s) { return peakText(s.time); });
         add(QStringLiteral("Isolation onset (time domain)"), [&](const SystemResults& s) {
             return s.time ? hzText(s.time->summary.isolationOnsetHz) : kDash;
@@ -340,11 +365,21 @@ HtmlTable resultsTable(const ReportData& d, int section) {
         const QString l = s.free->logDecrement ? fmt(*s.free->logDecrement, unit({}), 3) : kDash;
         return QStringLiteral("%1, %2").arg(p, l);
     });
+    const QString drive =
+        force ? QStringLiteral("a harmonic force F0 = %1 on the payload")
+                    .arg(fmt(d.design.excitation.force,
+                             units::forQuantity(Quantity::Force, c)))
+              : QStringLiteral("base amplitude Y = %1").arg(Y);
     t.after = QStringLiteral("<p class=\"small\">Natural frequencies from the linearised system "
                              "(√(K/A)/2π) and from the period integral at the amplitude given. "
-                             "Time domain: stepped sine at base amplitude Y = %1, sweeping up and "
-                             "down; jumps refined by bisection.</p>")
-                  .arg(Y);
+                             "Harmonic balance: %2 harmonics and the mean, traced by arc-length "
+                             "continuation through the folds; peak over its stable points; stroke "
+                             "= fundamental amplitude of %3. Time domain: stepped sine at %1, "
+                             "sweeping up and down; jumps refined by bisection.</p>")
+                  .arg(drive)
+                  .arg(d.design.excitation.harmonics)
+                  .arg(force ? QStringLiteral("q − q<sub>op</sub>")
+                             : QStringLiteral("the relative displacement z"));
     return t;
 }
 

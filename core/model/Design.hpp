@@ -65,6 +65,11 @@ struct Recenter {
 /// `excitation.kind`: base displacement or a force on the payload (SPEC §1.3).
 enum class ExcitationKind { Base, Force };
 
+/// Harmonics of the harmonic balance unless the design or the command line says otherwise.
+inline constexpr int kDefaultHarmonics = 7;
+/// The most harmonics the harmonic balance takes (its cost grows as H³).
+inline constexpr int kMaxHarmonics = 64;
+
 struct Excitation {
     double amplitude = 0.002;  ///< base amplitude Y, q units (kind Base)
     double fMin = 0.2;         ///< Hz
@@ -72,6 +77,7 @@ struct Excitation {
     int points = 200;
     ExcitationKind kind = ExcitationKind::Base;
     double force = 0.0;        ///< force amplitude F0, N or N·m (kind Force); 0: not given
+    int harmonics = kDefaultHarmonics; ///< harmonic balance: harmonics above the mean (§1.4)
     std::optional<RandomExcitation> random = std::nullopt; ///< SPEC §1.5 (absent: none)
     bool operator==(const Excitation&) const = default;
 };

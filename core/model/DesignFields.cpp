@@ -59,6 +59,12 @@ std::string pointCount(const Design& d) {
         return {};
     return "must be between 2 and 100000, got " + std::to_string(n);
 }
+std::string harmonicCount(const Design& d) {
+    const int h = d.excitation.harmonics;
+    if (h >= 1 && h <= kMaxHarmonics)
+        return {};
+    return "must be between 1 and " + std::to_string(kMaxHarmonics) + ", got " + std::to_string(h);
+}
 std::string atMostAnHour(const Design& d) {
     // The time-domain run holds the whole series in memory (a few doubles per sample).
     const double t = d.excitation.random ? d.excitation.random->duration : 0;
@@ -164,6 +170,12 @@ const DesignField kFields[] = {
      .relation = pointCount,
      .get = [](const Design& d) { return double(d.excitation.points); },
      .set = [](Design& d, double v) { d.excitation.points = int(std::clamp(v, -1e9, 1e9)); }},
+    {.path = fieldpath::kHarmonics, .label = "Harmonics",
+     .tooltip = "Harmonics above the mean in the harmonic balance", .kind = FieldKind::Integer,
+     .relation = harmonicCount, .version = 2,
+     .written = [](const Design& d) { return d.excitation.harmonics != kDefaultHarmonics; },
+     .get = [](const Design& d) { return double(d.excitation.harmonics); },
+     .set = [](Design& d, double v) { d.excitation.harmonics = int(std::clamp(v, -1e9, 1e9)); }},
     {.path = "excitation.random.duration", .label = "Random duration", .unit = "s",
      .bound = Bound::Positive, .boundNote = " (s)", .relation = atMostAnHour, .version = 2,
      .exists = hasRandom,

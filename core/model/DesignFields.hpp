@@ -84,6 +84,8 @@ inline constexpr const char* kPayloadMass = "payload.mass";
 inline constexpr const char* kAmplitude = "excitation.amplitude";
 inline constexpr const char* kFMin = "excitation.f_min";
 inline constexpr const char* kFMax = "excitation.f_max";
+inline constexpr const char* kForce = "excitation.force";
+inline constexpr const char* kHarmonics = "excitation.harmonics";
 } // namespace fieldpath
 
 /// The section of `excitation.random` (SPEC §1.5): its spectrum (points or a CSV file) is not a

@@ -1,7 +1,9 @@
 // Drag latency: synthetic mouse moves on the potential editor's handle; each move previews the
 // design, recomputes every cheap result (curves, statics, fn vs amplitude at 40 amplitudes,
-// original alone) and replots every cheap view (potentials, force & stiffness, fn vs amplitude,
-// results panel). Run: QT_QPA_PLATFORM=offscreen build/tests/bench/isolab_gui_bench [example]
+// original alone, the linear FRFs and the harmonic-balance branch with its stability) and
+// replots every cheap view (potentials, force & stiffness, fn vs amplitude, transmissibility and
+// stroke, results panel); the time domain waits for the release. Run: QT_QPA_PLATFORM=offscreen build/tests/bench/isolab_gui_bench [example]
+#include "docks/AnalysisDocks.h"
 #include "MainWindow.h"
 #include "PotentialEditor.h"
 #include "CurveViews.h"
@@ -37,7 +39,7 @@ int main(int argc, char** argv) {
     const QPoint p0 = ed->handlePixel(0).toPoint();
     QWidget* surface = ed->plot();
     QTest::mousePress(surface, Qt::LeftButton, Qt::NoModifier, p0);
-    std::vector<double> ms;
+    std::vector<double> ms, hbMs;
     const int moves = 200;
     for (int i = 1; i <= moves; ++i) {
         QElapsedTimer t;
@@ -48,10 +50,14 @@ int main(int argc, char** argv) {
         // The views queue their replots; processing events draws them (each plot once).
         QApplication::processEvents();
         ms.push_back(t.nsecsElapsed() / 1e6);
+        hbMs.push_back(w.analysisDocks()->harmonicBalanceMs());
     }
     QTest::mouseRelease(surface, Qt::LeftButton, Qt::NoModifier, p0);
     std::sort(ms.begin(), ms.end());
-    std::printf("%s: %d moves, median %.2f ms, p95 %.2f ms, max %.2f ms\n", qPrintable(example),
-                moves, ms[ms.size() / 2], ms[ms.size() * 95 / 100], ms.back());
+    std::sort(hbMs.begin(), hbMs.end());
+    std::printf("%s: %d moves with the harmonic-balance branch in every move, median %.2f ms, "
+                "p95 %.2f ms, max %.2f ms (of which HB median %.2f ms)\n",
+                qPrintable(example), moves, ms[ms.size() / 2], ms[ms.size() * 95 / 100], ms.back(),
+                hbMs[hbMs.size() / 2]);
     return 0;
 }
