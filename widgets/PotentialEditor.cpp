@@ -2,6 +2,7 @@
 
 #include "PlotStyle.h"
 #include "Units.h"
+#include "numerics/Interpolate.hpp"
 
 #include <QHBoxLayout>
 #include <QKeyEvent>
@@ -25,18 +26,10 @@ QVector<double> scaled(const std::vector<double>& v, double f) {
 }
 QVector<double> toQ(const std::vector<double>& v) { return scaled(v, 1.0); }
 
-/// Linear interpolation of U along a curve (clamped to its ends).
+/// U along a curve between its samples, the end values beyond them (the view shows only the
+/// range, so nothing is extrapolated).
 double uAt(const Curve& c, double q) {
-    if (c.q.empty())
-        return 0.0;
-    auto it = std::lower_bound(c.q.begin(), c.q.end(), q);
-    if (it == c.q.begin())
-        return c.U.front();
-    if (it == c.q.end())
-        return c.U.back();
-    const std::size_t i = static_cast<std::size_t>(it - c.q.begin());
-    const double w = (q - c.q[i - 1]) / (c.q[i] - c.q[i - 1]);
-    return c.U[i - 1] * (1 - w) + c.U[i] * w;
+    return interpolate(c.q, c.U, q, Outside::Clamp).value_or(0.0);
 }
 
 /// The curve with U(q_ref) subtracted.

@@ -1,5 +1,6 @@
 // PSD interpolation and the random-phase synthesis of a stationary series.
 #include "analysis/RandomSignal.hpp"
+#include "numerics/Interpolate.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -18,8 +19,7 @@ double psdValue(const PsdPoints& psd, double f) {
         return psd.back()[1];
     const auto& b = *it;
     const auto& a = *(it - 1);
-    const double t = std::log(f / a[0]) / std::log(b[0] / a[0]);
-    return a[1] * std::pow(b[1] / a[1], t);
+    return logLerp(a[0], a[1], b[0], b[1], f);
 }
 
 double psdIntegral(const PsdPoints& psd) {
