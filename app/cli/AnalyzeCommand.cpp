@@ -1,5 +1,5 @@
 // isolab analyze FILE [--json] [--curves] [--amplitudes a1,a2,…]: the statics of SPEC §1.2.
-#include "cli/CliSupport.h"
+#include "cli/CliTable.h"
 #include "cli/Commands.h"
 
 #include "analysis/Period.hpp"
@@ -11,8 +11,32 @@
 namespace isolab::cli {
 namespace {
 
-QJsonObject curveJson(const Curve& c) {
-    return {{"q", numArray(c.q)}, {"U", numArray(c.U)}, {"F", numArray(c.F)}, {"K", numArray(c.K)}};
+// The tables of analyze, each declared once for its JSON and its text table.
+using CurveColumn = Column<std::size_t>;
+
+/// A potential curve's samples (JSON: one array per column; text: every 50th row of the total).
+std::vector<CurveColumn> curveColumns(const Curve& c, const CoordinateUnits& u) {
+    return {CurveColumn("q", u.q, valueAt(c.q)), CurveColumn("U", "J", valueAt(c.U)),
+            CurveColumn("F", u.force, valueAt(c.F)), CurveColumn("K", u.stiffness, valueAt(c.K))};
+}
+
+std::vector<Column<Equilibrium>> equilibriumColumns(const CoordinateUnits& u) {
+    using C = Column<Equilibrium>;
+    return {C("q", u.q, [](const Equilibrium& e) { return e.q; }),
+            C("stiffness", u.stiffness, [](const Equilibrium& e) { return e.stiffness; }),
+            C("stable", "", [](const Equilibrium& e) { return e.stable; }),
+            C("neutral", "", [](const Equilibrium& e) { return e.neutral; }),
+            C("reason", "", [](const Equilibrium& e) { return QString::fromStdString(e.reason); },
+              Everywhere, "note")};
+}
+
+std::vector<Column<AmplitudePoint>> amplitudeColumns(const CoordinateUnits& u) {
+    using C = Column<AmplitudePoint>;
+    return {C("amplitude", u.q, [](const AmplitudePoint& p) { return p.amplitude; }),
+            C("fn_hz", "Hz", [](const AmplitudePoint& p) {
+                return Cell::number(p.escapes ? std::nullopt : std::optional(p.fnHz),
+                                    QStringLiteral("— (escapes)"));
+            })};
 }
 
 /// fn for reading: three decimals (1.000 Hz), "—" when not finite.
@@ -54,6 +78,7 @@ int runAnalyze(const QStringList& args, Io& io) {
             amps = defaultAmplitudes(model, st);
         fva = fnVsAmplitude(model, st, amps);
     }
+    const CoordinateUnits units(doc.design.payload.coordinate);
     const QString status = statusString(statusOf(st));
     const QString reason = QString::fromStdString(st.operatingPointReason);
 
@@ -70,17 +95,7 @@ int runAnalyze(const QStringList& args, Io& io) {
             o.insert("operating_point", QJsonValue::Null);
             o.insert("reason", reason);
         }
-        QJsonArray eq;
-        for (const auto& e : st.equilibria) {
-            QJsonObject j{{"q", num(e.q)},
-                          {"stiffness", num(e.stiffness)},
-                          {"stable", e.stable},
-                          {"neutral", e.neutral}};
-            if (!e.reason.empty())
-                j.insert("reason", QString::fromStdString(e.reason));
-            eq.append(j);
-        }
-        o.insert("equilibria", eq);
+        o.insert("equilibria", jsonRows(equilibriumColumns(units), st.equilibria));
         o.insert("well", st.well ? QJsonValue(QJsonObject{
                                        {"depth_j", num(st.well->depthJ)},
                                        {"escape_amplitude", num(st.well->escapeAmplitude)}})
@@ -92,15 +107,15 @@ int runAnalyze(const QStringList& args, Io& io) {
                                                               {"k2", num(st.taylor->k2)},
                                                               {"k3", num(st.taylor->k3)}})
                                      : QJsonValue(QJsonValue::Null));
-        QJsonArray fv;
-        for (const auto& p : fva.points)
-            fv.append(QJsonObject{{"amplitude", num(p.amplitude)},
-                                  {"fn_hz", p.escapes ? QJsonValue(QJsonValue::Null) : num(p.fnHz)}});
-        o.insert("fn_vs_amplitude", fv);
-        if (opt.has("--curves"))
-            o.insert("curves", QJsonObject{{"original", curveJson(curves.original)},
-                                           {"added", curveJson(curves.added)},
-                                           {"total", curveJson(curves.total)}});
+        o.insert("fn_vs_amplitude", jsonRows(amplitudeColumns(units), fva.points));
+        if (opt.has("--curves")) {
+            QJsonObject c;
+            for (const auto& [key, curve] : {std::pair{"original", &curves.original},
+                                             std::pair{"added", &curves.added},
+                                             std::pair{"total", &curves.total}})
+                c.insert(key, jsonColumns(curveColumns(*curve, units), indices(curve->q.size())));
+            o.insert("curves", c);
+        }
         io.out << jsonText(o);
     } else {
         const Design& d = model.design();
@@ -134,26 +149,13 @@ int runAnalyze(const QStringList& args, Io& io) {
         if (st.taylor)
             io.out << "Taylor: k1 = " << cell(st.taylor->k1) << ", k2 = " << cell(st.taylor->k2)
                    << ", k3 = " << cell(st.taylor->k3) << "\n";
-        io.out << "\nequilibria:\n";
-        Table eq({"q", "stiffness", "stable", "neutral", "note"});
-        for (const auto& e : st.equilibria)
-            eq.add({cell(e.q), cell(e.stiffness), e.stable ? "yes" : "no", e.neutral ? "yes" : "no",
-                    QString::fromStdString(e.reason)});
-        io.out << eq.text();
-        if (!fva.points.empty()) {
-            io.out << "\nfn vs amplitude:\n";
-            Table t({"amplitude", "fn_hz"});
-            for (const auto& p : fva.points)
-                t.add({cell(p.amplitude), p.escapes ? QStringLiteral("— (escapes)") : cell(p.fnHz)});
-            io.out << t.text();
-        }
+        io.out << "\nequilibria:\n" << tableText(equilibriumColumns(units), st.equilibria);
+        if (!fva.points.empty())
+            io.out << "\nfn vs amplitude:\n" << tableText(amplitudeColumns(units), fva.points);
         if (opt.has("--curves")) {
-            io.out << "\ncurves (q, U, F, K of the total):\n";
-            Table t({"q", "U", "F", "K"});
             const Curve& c = curves.total;
-            for (std::size_t i = 0; i < c.q.size(); i += std::max<std::size_t>(1, c.q.size() / 50))
-                t.add({cell(c.q[i]), cell(c.U[i]), cell(c.F[i]), cell(c.K[i])});
-            io.out << t.text();
+            io.out << "\ncurves (q, U, F, K of the total):\n"
+                   << tableText(curveColumns(c, units), indices(c.q.size(), c.q.size() / 50));
         }
     }
     if (!st.operatingPoint) {

@@ -4,6 +4,7 @@
 #include <QJsonDocument>
 #include <QSaveFile>
 
+#include <algorithm>
 #include <cmath>
 
 namespace isolab::cli {
@@ -200,7 +201,9 @@ QString Table::text() const {
     QList<qsizetype> width;
     for (const auto& h : m_header)
         width << h.size();
-    for (const auto& r : m_rows)
+    const bool units =
+        std::any_of(m_units.begin(), m_units.end(), [](const QString& u) { return !u.isEmpty(); });
+    for (const auto& r : units ? m_rows + QList<QStringList>{m_units} : m_rows)
         for (qsizetype i = 0; i < r.size() && i < width.size(); ++i)
             width[i] = std::max(width[i], r[i].size());
     QString s;
@@ -211,6 +214,8 @@ QString Table::text() const {
         s += l + "\n";
     };
     line(m_header);
+    if (units)
+        line(m_units);
     QStringList rule;
     for (auto w : width)
         rule << QString(w, '-');
@@ -222,18 +227,6 @@ QString Table::text() const {
 
 QString csvNumber(double v) {
     return std::isfinite(v) ? QString::number(v, 'g', 17) : QString();
-}
-
-void writeCsv(const QString& path, const QStringList& header,
-              const std::vector<std::vector<std::optional<double>>>& rows, Io& io) {
-    std::vector<QStringList> lines;
-    for (const auto& r : rows) {
-        QStringList cells;
-        for (const auto& v : r)
-            cells << (v ? csvNumber(*v) : QString());
-        lines.push_back(cells);
-    }
-    writeCsvText(path, header, lines, io);
 }
 
 void writeCsvText(const QString& path, const QStringList& header,

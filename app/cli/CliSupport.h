@@ -120,19 +120,20 @@ QString cell(const std::optional<double>& v, int digits = 6);
 class Table {
 public:
     explicit Table(QStringList header) : m_header(std::move(header)) {}
+    /// A second header line with each column's unit; not printed when every unit is empty.
+    void setUnits(QStringList units) { m_units = std::move(units); }
     void add(QStringList row) { m_rows << row; }
     QString text() const;
 
 private:
     QStringList m_header;
+    QStringList m_units;
     QList<QStringList> m_rows;
 };
 
-/// Writes CSV (header + rows, numbers at full precision, empty cell for a missing value) to
-/// `path` ("-" = standard output). Throws CliError (2) when the file cannot be written.
-void writeCsv(const QString& path, const QStringList& header,
-              const std::vector<std::vector<std::optional<double>>>& rows, Io& io);
-/// The same with each cell already written as text.
+/// Writes CSV (header + rows, each cell already written as text: see writeCsvRows in
+/// CliTable.h) to `path` ("-" = standard output). Throws CliError (2) when the file cannot be
+/// written.
 void writeCsvText(const QString& path, const QStringList& header,
                   const std::vector<QStringList>& rows, Io& io);
 

@@ -1,7 +1,7 @@
 // isolab comfort FILE [--weighting wk|wd] [--no-time] [--json | --csv OUT]: ride comfort
 // (ISO 2631-1 weighted acceleration, SEAT, VDV) and vibration criteria under a random base
 // excitation.
-#include "cli/CliSupport.h"
+#include "cli/CliTable.h"
 #include "cli/Commands.h"
 
 #include "analysis/Comfort.hpp"
@@ -34,6 +34,26 @@ QJsonObject timeJson(const ComfortTime& t) {
     return o;
 }
 
+using Index = Column<std::size_t>;
+
+/// The spectra written by --csv: base and payload acceleration PSDs, weighted and not, and the
+/// stroke's.
+std::vector<Index> spectrumColumns(const ComfortSpectra& s) {
+    const QString a = QStringLiteral("(m/s²)²/Hz");
+    return {Index("frequency_hz", "Hz", valueAt(s.frequencyHz)), Index("base_psd", a, valueAt(s.base)),
+            Index("payload_psd", a, valueAt(s.payload)),
+            Index("base_weighted_psd", a, valueAt(s.baseWeighted)),
+            Index("payload_weighted_psd", a, valueAt(s.payloadWeighted)),
+            Index("stroke_psd", QStringLiteral("m²/Hz"), valueAt(s.stroke))};
+}
+
+/// The one-third-octave bands of the vibration criteria (JSON: one array per column).
+std::vector<Index> vcColumns(const VcResult& vc) {
+    return {Index("bands_hz", "Hz", valueAt(vc.bandsHz)),
+            Index("payload_velocity_rms", "m/s", valueAt(vc.payloadVelocityRms)),
+            Index("base_velocity_rms", "m/s", valueAt(vc.baseVelocityRms))};
+}
+
 } // namespace
 
 QList<OptionSpec> comfortOptions() {
@@ -63,11 +83,9 @@ int runComfort(const QStringList& args, Io& io) {
     }
 
     if (opt.has("--json")) {
-        QJsonObject vc{{"bands_hz", numArray(r.vc.bandsHz)},
-                       {"payload_velocity_rms", numArray(r.vc.payloadVelocityRms)},
-                       {"base_velocity_rms", numArray(r.vc.baseVelocityRms)},
-                       {"class", className(r.vc.payloadClass)},
-                       {"base_class", className(r.vc.baseClass)}};
+        QJsonObject vc = jsonColumns(vcColumns(r.vc), indices(r.vc.bandsHz.size()));
+        vc.insert("class", className(r.vc.payloadClass));
+        vc.insert("base_class", className(r.vc.baseClass));
         QJsonObject o{{"status", statusString(r.time ? r.time->status : Status::Ok)},
                       {"weighting", toString(r.weighting)},
                       {"fn_hz", num(st.operatingPoint->fnHz)},
@@ -83,15 +101,8 @@ int runComfort(const QStringList& args, Io& io) {
             o.insert("reason", q(r.time->reason));
         io.out << jsonText(o);
     } else if (opt.has("--csv")) {
-        const ComfortSpectra& s = r.spectra;
-        std::vector<std::vector<std::optional<double>>> rows;
-        for (std::size_t i = 0; i < s.frequencyHz.size(); ++i)
-            rows.push_back({s.frequencyHz[i], s.base[i], s.payload[i], s.baseWeighted[i],
-                            s.payloadWeighted[i], s.stroke[i]});
-        writeCsv(opt.value("--csv"),
-                 {"frequency_hz", "base_psd", "payload_psd", "base_weighted_psd",
-                  "payload_weighted_psd", "stroke_psd"},
-                 rows, io);
+        writeCsvRows(opt.value("--csv"), spectrumColumns(r.spectra),
+                     indices(r.spectra.frequencyHz.size()), io);
     } else {
         const QString w = r.weighting == Weighting::Wk ? "Wk" : "Wd";
         io.out << "natural frequency: " << cell(st.operatingPoint->fnHz, 4) << " Hz\n"

@@ -1,5 +1,5 @@
 // isolab free FILE [--initial Q0] [--duration S] [--json | --csv OUT]: free response.
-#include "cli/CliSupport.h"
+#include "cli/CliTable.h"
 #include "cli/Commands.h"
 
 #include "analysis/Dynamics.hpp"
@@ -41,34 +41,31 @@ int runFree(const QStringList& args, Io& io) {
             initial = std::min(initial, 0.25 * st.well->escapeAmplitude);
     }
     const FreeResponse r = freeResponse(model, st, initial, duration, samples);
+    // The time series, declared once: JSON arrays t, q, v; the CSV and table head time "t_s"
+    // (as they always have: scripts read that header).
+    using C = Column<std::size_t>;
+    const CoordinateUnits u(model.design().payload.coordinate);
+    const std::vector<C> columns{C("t", "s", valueAt(r.t), Everywhere, "t_s"), C("q", u.q, valueAt(r.q)),
+                                 C("v", u.q + "/s", valueAt(r.v))};
     if (opt.has("--json")) {
-        QJsonObject o{{"status", statusString(r.status)},
-                      {"initial", num(initial)},
-                      {"t", numArray(r.t)},
-                      {"q", numArray(r.q)},
-                      {"v", numArray(r.v)},
-                      {"period_s", num(r.periodS)},
-                      {"log_decrement", num(r.logDecrement)}};
+        QJsonObject o = jsonColumns(columns, indices(r.t.size()));
+        o.insert("status", statusString(r.status));
+        o.insert("initial", num(initial));
+        o.insert("period_s", num(r.periodS));
+        o.insert("log_decrement", num(r.logDecrement));
         if (!r.reason.empty())
             o.insert("reason", QString::fromStdString(r.reason));
         io.out << jsonText(o);
     } else if (opt.has("--csv")) {
-        std::vector<std::vector<std::optional<double>>> rows;
-        for (std::size_t i = 0; i < r.t.size(); ++i)
-            rows.push_back({r.t[i], r.q[i], i < r.v.size() ? std::optional(r.v[i]) : std::nullopt});
-        writeCsv(opt.value("--csv"), {"t_s", "q", "v"}, rows, io);
+        writeCsvRows(opt.value("--csv"), columns, indices(r.t.size()), io);
     } else {
         io.out << "initial displacement: " << cell(initial) << "\n"
                << "status: " << statusString(r.status) << "\n"
                << "period: " << cell(r.periodS) << " s";
         if (r.periodS && *r.periodS > 0)
             io.out << " (" << cell(1.0 / *r.periodS, 4) << " Hz)";
-        io.out << "\nlog decrement: " << cell(r.logDecrement) << "\n\n";
-        Table t({"t_s", "q", "v"});
-        const std::size_t stride = std::max<std::size_t>(1, r.t.size() / 40);
-        for (std::size_t i = 0; i < r.t.size(); i += stride)
-            t.add({cell(r.t[i]), cell(r.q[i]), i < r.v.size() ? cell(r.v[i]) : "—"});
-        io.out << t.text();
+        io.out << "\nlog decrement: " << cell(r.logDecrement) << "\n\n"
+               << tableText(columns, indices(r.t.size(), r.t.size() / 40));
     }
     if (r.status != Status::Ok) {
         io.err << "isolab free: " << opt.file() << ": " << statusLine(r.status, r.reason) << "\n";

@@ -1,6 +1,6 @@
 // isolab frf FILE [--method linear|time|hb] [--direction up|down|both] [--harmonics H]
 //                 [--frequencies …] [--json | --csv OUT]: transmissibility (SPEC §1.2–1.4).
-#include "cli/CliSupport.h"
+#include "cli/CliTable.h"
 #include "cli/Commands.h"
 
 #include "analysis/Dynamics.hpp"
@@ -12,32 +12,94 @@
 namespace isolab::cli {
 namespace {
 
-QJsonObject branchJson(const FrfBranch& b) {
-    return {{"frequency_hz", numArray(b.frequencyHz)},
-            {"transmissibility", numArray(b.transmissibility)},
-            {"response_amplitude", numArray(b.responseAmplitude)}};
-}
+/// One row of the transmissibility table: a branch point, or (a time sweep both ways) one
+/// frequency with the up and the down sweep's value.
+struct FrfRow {
+    double frequencyHz = 0;
+    std::optional<double> t, tDown, response;
+    bool stable = true;
+};
 
-QJsonArray boolArray(const std::vector<bool>& v) {
-    QJsonArray a;
-    for (bool x : v)
-        a.append(x);
-    return a;
-}
+enum class FrfTable {
+    OneBranch,   ///< linear, or a time sweep one way
+    TwoBranches, ///< a time sweep up and down: CSV and table only (JSON has "up" and "down")
+    Harmonic,    ///< the harmonic-balance branch with each point's stability
+};
 
-/// The harmonic-balance branch: arc-length order (frequency may go back), so no merging of
-/// rows by frequency as for the other methods.
-void hbText(const FrfResult& r, const Options& opt, Io& io) {
-    const FrfBranch& b = r.up;
-    if (opt.has("--csv")) {
-        std::vector<std::vector<std::optional<double>>> out;
-        for (std::size_t i = 0; i < b.frequencyHz.size(); ++i)
-            out.push_back({b.frequencyHz[i], b.transmissibility[i], b.responseAmplitude[i],
-                           b.stable[i] ? 1.0 : 0.0});
-        writeCsv(opt.value("--csv"),
-                 {"frequency_hz", "transmissibility", "response_amplitude", "stable"}, out, io);
-        return;
+/// The columns of the transmissibility, declared once for JSON (one array per column), CSV and
+/// the text table.
+std::vector<Column<FrfRow>> frfColumns(FrfTable kind, const CoordinateUnits& u) {
+    using C = Column<FrfRow>;
+    std::vector<C> c{C("frequency_hz", "Hz", [](const FrfRow& r) { return r.frequencyHz; })};
+    if (kind == FrfTable::TwoBranches) {
+        c.emplace_back("transmissibility_up", "", [](const FrfRow& r) { return r.t; },
+                       InCsv | InTable);
+        c.emplace_back("transmissibility_down", "", [](const FrfRow& r) { return r.tDown; },
+                       InCsv | InTable);
+        return c;
     }
+    const bool hb = kind == FrfTable::Harmonic;
+    c.emplace_back("transmissibility", "", [](const FrfRow& r) { return r.t; });
+    // Every branch's JSON has the response; CSV and table only for hb, where the response tells
+    // the branches of a fold apart.
+    c.emplace_back("response_amplitude", u.q, [](const FrfRow& r) { return r.response; },
+                   hb ? Everywhere : InJson);
+    if (hb)
+        c.emplace_back("stable", "", [](const FrfRow& r) {
+            return Cell::flag(r.stable, QStringLiteral("stable"), QStringLiteral("UNSTABLE"));
+        });
+    return c;
+}
+
+/// The points of a branch in its own order (hb: arc length, so frequency may go back).
+std::vector<FrfRow> branchRows(const FrfBranch& b) {
+    std::vector<FrfRow> rows;
+    for (std::size_t i = 0; i < b.frequencyHz.size(); ++i) {
+        FrfRow r;
+        r.frequencyHz = b.frequencyHz[i];
+        if (i < b.transmissibility.size())
+            r.t = b.transmissibility[i];
+        if (i < b.responseAmplitude.size())
+            r.response = b.responseAmplitude[i];
+        r.stable = i >= b.stable.size() || b.stable[i];
+        rows.push_back(r);
+    }
+    return rows;
+}
+
+/// Linear and time results by frequency: a time sweep up and down shares the grid. `t` holds
+/// the one branch there is (or the up sweep), `tDown` the down sweep.
+std::vector<FrfRow> rowsByFrequency(const FrfResult& r) {
+    std::map<double, FrfRow> rows;
+    if (r.hasUp)
+        for (const FrfRow& p : branchRows(r.up))
+            rows[p.frequencyHz].t = p.t;
+    if (r.hasDown)
+        for (const FrfRow& p : branchRows(r.down)) {
+            FrfRow& row = rows[p.frequencyHz];
+            row.tDown = p.t;
+            if (!r.hasUp)
+                row.t = p.t;
+        }
+    std::vector<FrfRow> out;
+    for (auto& [f, row] : rows) {
+        row.frequencyHz = f;
+        out.push_back(row);
+    }
+    return out;
+}
+
+std::vector<Column<FrfFold>> foldColumns() {
+    using C = Column<FrfFold>;
+    return {C("frequency_hz", "Hz", [](const FrfFold& f) { return f.frequencyHz; }),
+            C("transmissibility", "", [](const FrfFold& f) { return f.transmissibility; }),
+            C("kind", "", [](const FrfFold& f) {
+                return QString::fromLatin1(f.jumpDown ? "jump_down" : "jump_up");
+            })};
+}
+
+/// The harmonic-balance summary before its table.
+void hbSummary(const FrfResult& r, Io& io) {
     const FrfSummary& s = r.summary;
     io.out << "method: hb (" << r.harmonics << " harmonics), status: "
            << statusString(r.status)
@@ -52,11 +114,6 @@ void hbText(const FrfResult& r, const Options& opt, Io& io) {
         io.out << "fold (" << (f.jumpDown ? "jump down" : "jump up") << "): "
                << cell(f.frequencyHz) << " Hz, T = " << cell(f.transmissibility) << "\n";
     io.out << "\n";
-    Table t({"frequency_hz", "transmissibility", "response_amplitude", "stability"});
-    for (std::size_t i = 0; i < b.frequencyHz.size(); ++i)
-        t.add({cell(b.frequencyHz[i]), cell(b.transmissibility[i]), cell(b.responseAmplitude[i]),
-               b.stable[i] ? QString("stable") : QString("UNSTABLE")});
-    io.out << t.text();
 }
 
 } // namespace
@@ -108,7 +165,10 @@ int runFrf(const QStringList& args, Io& io) {
     const FrfResult r = computeFrf(model, st, fo);
     const bool ok = r.status == Status::Ok || r.status == Status::Unbounded; // unbounded: a result too
     const bool twoBranches = r.hasUp && r.hasDown;
+    const bool hb = fo.method == FrfMethod::HarmonicBalance;
     const FrfSummary& s = r.summary;
+    const CoordinateUnits units(doc.design.payload.coordinate);
+    const auto oneBranch = frfColumns(hb ? FrfTable::Harmonic : FrfTable::OneBranch, units);
 
     if (opt.has("--json")) {
         QJsonObject o;
@@ -118,23 +178,16 @@ int runFrf(const QStringList& args, Io& io) {
         o.insert("method", toString(r.method));
         if (fo.method == FrfMethod::Time) {
             if (r.hasUp)
-                o.insert("up", branchJson(r.up));
+                o.insert("up", jsonColumns(oneBranch, branchRows(r.up)));
             if (r.hasDown)
-                o.insert("down", branchJson(r.down));
+                o.insert("down", jsonColumns(oneBranch, branchRows(r.down)));
         } else {
-            const FrfBranch& b = r.hasUp ? r.up : r.down;
-            o.insert("frequency_hz", numArray(b.frequencyHz));
-            o.insert("transmissibility", numArray(b.transmissibility));
-            o.insert("response_amplitude", numArray(b.responseAmplitude));
+            const QJsonObject b = jsonColumns(oneBranch, branchRows(r.hasUp ? r.up : r.down));
+            for (auto it = b.begin(); it != b.end(); ++it)
+                o.insert(it.key(), it.value());
         }
-        if (fo.method == FrfMethod::HarmonicBalance) {
-            o.insert("stable", boolArray(r.up.stable));
-            QJsonArray folds;
-            for (const FrfFold& f : r.folds)
-                folds.append(QJsonObject{{"frequency_hz", num(f.frequencyHz)},
-                                         {"transmissibility", num(f.transmissibility)},
-                                         {"kind", f.jumpDown ? "jump_down" : "jump_up"}});
-            o.insert("folds", folds);
+        if (hb) {
+            o.insert("folds", jsonRows(foldColumns(), r.folds));
             o.insert("harmonics", r.harmonics);
             o.insert("truncation", num(r.truncation));
             if (!r.periodDoublingHz.empty())
@@ -146,50 +199,30 @@ int runFrf(const QStringList& args, Io& io) {
         o.insert("jump_up_hz", num(s.jumpUpHz));
         o.insert("jump_down_hz", num(s.jumpDownHz));
         io.out << jsonText(o);
-    } else if (fo.method == FrfMethod::HarmonicBalance) {
-        hbText(r, opt, io);
     } else {
-        // Rows by frequency; a time sweep up and down shares the grid.
-        std::map<double, std::pair<std::optional<double>, std::optional<double>>> rows;
-        if (r.hasUp)
-            for (std::size_t i = 0; i < r.up.frequencyHz.size(); ++i)
-                rows[r.up.frequencyHz[i]].first = r.up.transmissibility[i];
-        if (r.hasDown)
-            for (std::size_t i = 0; i < r.down.frequencyHz.size(); ++i)
-                rows[r.down.frequencyHz[i]].second = r.down.transmissibility[i];
-        const bool onlyDown = !r.hasUp && r.hasDown;
+        // hb: the branch in arc-length order (no merging by frequency); otherwise by frequency.
+        const auto columns =
+            hb ? oneBranch
+               : frfColumns(twoBranches ? FrfTable::TwoBranches : FrfTable::OneBranch, units);
+        const std::vector<FrfRow> rows = hb ? branchRows(r.up) : rowsByFrequency(r);
         if (opt.has("--csv")) {
-            std::vector<std::vector<std::optional<double>>> out;
-            for (const auto& [f, t] : rows) {
-                if (twoBranches)
-                    out.push_back({f, t.first, t.second});
-                else
-                    out.push_back({f, onlyDown ? t.second : t.first});
-            }
-            writeCsv(opt.value("--csv"),
-                     twoBranches ? QStringList{"frequency_hz", "transmissibility_up",
-                                               "transmissibility_down"}
-                                 : QStringList{"frequency_hz", "transmissibility"},
-                     out, io);
+            writeCsvRows(opt.value("--csv"), columns, rows, io);
         } else {
-            io.out << "method: " << toString(r.method) << ", status: "
-                   << statusString(r.status)
-                   << (r.reason.empty() ? QString() : " (" + QString::fromStdString(r.reason) + ")")
-                   << "\n";
-            io.out << "peak: T = " << cell(s.peakTransmissibility) << " at "
-                   << cell(s.peakFrequencyHz) << " Hz\n"
-                   << "isolation from: " << cell(s.isolationOnsetHz) << " Hz\n"
-                   << "jump up: " << cell(s.jumpUpHz) << " Hz, jump down: " << cell(s.jumpDownHz)
-                   << " Hz\n\n";
-            Table t(twoBranches ? QStringList{"frequency_hz", "T_up", "T_down"}
-                                : QStringList{"frequency_hz", "transmissibility"});
-            for (const auto& [f, v] : rows) {
-                if (twoBranches)
-                    t.add({cell(f), cell(v.first), cell(v.second)});
-                else
-                    t.add({cell(f), cell(onlyDown ? v.second : v.first)});
+            if (hb) {
+                hbSummary(r, io);
+            } else {
+                io.out << "method: " << toString(r.method) << ", status: "
+                       << statusString(r.status)
+                       << (r.reason.empty() ? QString()
+                                            : " (" + QString::fromStdString(r.reason) + ")")
+                       << "\n";
+                io.out << "peak: T = " << cell(s.peakTransmissibility) << " at "
+                       << cell(s.peakFrequencyHz) << " Hz\n"
+                       << "isolation from: " << cell(s.isolationOnsetHz) << " Hz\n"
+                       << "jump up: " << cell(s.jumpUpHz) << " Hz, jump down: "
+                       << cell(s.jumpDownHz) << " Hz\n\n";
             }
-            io.out << t.text();
+            io.out << tableText(columns, rows);
         }
     }
     if (!ok) {

@@ -27,14 +27,15 @@ int runLoadSensitivity(const QStringList& args, Io& io) {
         good += p.fnNone.has_value() || p.fnContinuous.has_value() || p.fnRatchet.has_value();
 
     using C = Column<LoadPoint>;
+    const QString q = CoordinateUnits(doc.design.payload.coordinate).q;
     const std::vector<C> columns{
         C("mass_kg", "kg", [](const LoadPoint& p) { return p.mass; }),
         C("fn_none_hz", "Hz", [](const LoadPoint& p) { return p.fnNone; }),
         C("fn_continuous_hz", "Hz", [](const LoadPoint& p) { return p.fnContinuous; }),
         C("fn_ratchet_hz", "Hz", [](const LoadPoint& p) { return p.fnRatchet; }),
-        C("q_none", "m or rad", [](const LoadPoint& p) { return p.qNone; }),
-        C("q_continuous", "m or rad", [](const LoadPoint& p) { return p.qContinuous; }),
-        C("q_ratchet", "m or rad", [](const LoadPoint& p) { return p.qRatchet; })};
+        C("q_none", q, [](const LoadPoint& p) { return p.qNone; }),
+        C("q_continuous", q, [](const LoadPoint& p) { return p.qContinuous; }),
+        C("q_ratchet", q, [](const LoadPoint& p) { return p.qRatchet; })};
 
     // Exit 1 (nothing stable) must not say "ok": a status and a reason, as SPEC §3 wants.
     const QString none = QStringLiteral("no payload mass in the range has a stable operating point");

@@ -32,12 +32,14 @@ int runSweep(const QStringList& args, Io& io) {
     // The value column is headed by the parameter's path in CSV and table, "value" in JSON
     // (where "param" names the path once).
     using C = Column<SweepPoint>;
+    const CoordinateUnits u(doc.design.payload.coordinate);
     std::vector<C> columns{
-        C("value", "", [](const SweepPoint& p) { return p.value; }, Everywhere, param),
+        C("value", parameterUnit(doc.design, param), [](const SweepPoint& p) { return p.value; },
+          Everywhere, param),
         C("ok", "", [](const SweepPoint& p) { return p.ok; }, InJson),
         C("fn_hz", "Hz",
           [](const SweepPoint& p) { return p.ok ? std::optional(p.fnHz) : std::nullopt; }),
-        C("stiffness", "N/m or N·m/rad", [](const SweepPoint& p) { return p.stiffness; }),
+        C("stiffness", u.stiffness, [](const SweepPoint& p) { return p.stiffness; }),
         C("stable", "", [](const SweepPoint& p) { return p.stable; })};
     if (frf) {
         columns.emplace_back("peak_frequency_hz", "Hz",

@@ -421,6 +421,93 @@ private slots:
             QVERIFY2(loadHeader.split(' ', Qt::SkipEmptyParts).contains(key), qPrintable(loadHeader));
     }
 
+    void textTablesHeadLikeTheCsv_data() {
+        QTest::addColumn<QStringList>("args");
+        QTest::newRow("frf time both")
+            << QStringList{"frf", "example:driver-seat", "--method", "time", "--frequencies", "0.5,1,2"};
+        QTest::newRow("frf hb")
+            << QStringList{"frf", "example:carrella-qzs", "--method", "hb", "--harmonics", "3"};
+        QTest::newRow("frf linear") << QStringList{"frf", "example:driver-seat"};
+        QTest::newRow("free")
+            << QStringList{"free", "example:driver-seat", "--initial", "0.005", "--duration", "2"};
+        QTest::newRow("load-sensitivity") << QStringList{"load-sensitivity", "example:driver-seat",
+                                                         "--from", "60", "--to", "100", "--steps", "3"};
+    }
+    void textTablesHeadLikeTheCsv() {
+        // One declaration per column: the text table is headed by the CSV's words (frf's text
+        // said T_up / T_down and "stability" where the CSV says transmissibility_up, stable).
+        QFETCH(QStringList, args);
+        const Result csv = run(args + QStringList{"--csv", "-"});
+        VERIFY_RUN(csv, 0);
+        const QStringList csvHeader = csv.out.section('\n', 0, 0).split(',');
+        const Result text = run(args);
+        VERIFY_RUN(text, 0);
+        bool found = false;
+        for (const QString& line : text.out.split('\n'))
+            found = found || line.split(' ', Qt::SkipEmptyParts) == csvHeader;
+        QVERIFY2(found, qPrintable(csvHeader.join(',') + "\n" + text.out.left(1500)));
+    }
+
+    void textTablesShowUnitsUnderTheHeader() {
+        // The unit line follows the header, each unit right-aligned under its column; units along
+        // q follow the coordinate (lacoste is a rotation).
+        const auto unitsOf = [](const QString& out, const QString& firstKey) {
+            const QStringList lines = out.split('\n');
+            QMap<QString, QString> units;
+            for (qsizetype i = 0; i + 1 < lines.size(); ++i) {
+                if (!lines[i].split(' ', Qt::SkipEmptyParts).startsWith(firstKey))
+                    continue;
+                const QString& header = lines[i];
+                const QString& under = lines[i + 1];
+                // Right-aligned: a column's header and unit end at the same character.
+                for (qsizetype end = 0; end < header.size(); ++end) {
+                    if (header[end] == ' ' || (end + 1 < header.size() && header[end + 1] != ' '))
+                        continue;
+                    const qsizetype start = header.lastIndexOf(' ', end) + 1;
+                    const QString key = header.mid(start, end - start + 1);
+                    const qsizetype uStart = under.lastIndexOf(' ', end) + 1;
+                    units[key] = end < under.size() && under[end] != ' '
+                                     ? under.mid(uStart, end - uStart + 1)
+                                     : QString();
+                }
+                break;
+            }
+            return units;
+        };
+        Result r = run({"sweep", "example:driver-seat", "--param", "added[0].stiffness", "--from",
+                        "1500", "--to", "2500", "--steps", "3", "--frf"});
+        VERIFY_RUN(r, 0);
+        auto u = unitsOf(r.out, "added[0].stiffness");
+        QCOMPARE(u.value("added[0].stiffness"), QString("N/m"));
+        QCOMPARE(u.value("fn_hz"), QString("Hz"));
+        QCOMPARE(u.value("stiffness"), QString("N/m"));
+        QCOMPARE(u.value("peak_frequency_hz"), QString("Hz"));
+        QVERIFY(u.contains("stable") && u.value("stable").isEmpty());
+        r = run({"sweep", "example:lacoste", "--param", "payload.mass", "--from", "1", "--to", "2",
+                 "--steps", "2"});
+        QVERIFY2(r.code == 0 || r.code == 1, qPrintable(r.err));
+        u = unitsOf(r.out, "payload.mass");
+        QCOMPARE(u.value("payload.mass"), QString("kg"));
+        QCOMPARE(u.value("stiffness"), QString("N·m/rad"));
+        r = run({"analyze", "example:lacoste"});
+        VERIFY_RUN(r, 0);
+        u = unitsOf(r.out, "q");
+        QCOMPARE(u.value("q"), QString("rad"));
+        QCOMPARE(u.value("stiffness"), QString("N·m/rad"));
+        r = run({"free", "example:driver-seat", "--initial", "0.005", "--duration", "2"});
+        VERIFY_RUN(r, 0);
+        u = unitsOf(r.out, "t_s");
+        QCOMPARE(u.value("t_s"), QString("s"));
+        QCOMPARE(u.value("q"), QString("m"));
+        QCOMPARE(u.value("v"), QString("m/s"));
+        // The CSV keeps one header line: the next line is numbers.
+        r = run({"free", "example:driver-seat", "--initial", "0.005", "--duration", "2", "--csv", "-"});
+        VERIFY_RUN(r, 0);
+        bool number = false;
+        r.out.section('\n', 1, 1).section(',', 0, 0).toDouble(&number);
+        QVERIFY(number);
+    }
+
     void helpPerCommand() {
         for (const char* c : {"analyze", "frf", "free", "sweep", "solve", "load-sensitivity",
                               "validate", "examples"}) {
