@@ -1,6 +1,7 @@
 #include "DesignText.h"
 
 #include "Units.h"
+#include "model/DesignFields.hpp"
 #include "model/ParamPath.hpp"
 
 #include <QRegularExpression>
@@ -22,6 +23,24 @@ std::optional<ParameterDescription> describe(const Design& d, const QString& pat
 QString title(const ParameterDescription& p) {
     const QString label = QString::fromStdString(p.label);
     return p.element.empty() ? label : QString::fromStdString(p.element) + QStringLiteral(": ") + label;
+}
+
+/// The design field whose relation names `path` for a pair of its values ("range" for the
+/// ordering of range[0] and range[1]), or nullptr.
+const DesignField* pairField(const QString& path) {
+    for (const DesignField& f : designFields())
+        if (*f.relationPath && path == QLatin1String(f.relationPath))
+            return &f;
+    return nullptr;
+}
+
+/// The display unit of a design field's value.
+units::DisplayUnit unitOf(const DesignField& f, Coordinate c) {
+    if (f.inQUnits)
+        return units::forCoordinate(c);
+    if (*f.unit)
+        return {QString::fromUtf8(f.unitFor(c).c_str()), 1.0};
+    return units::forQuantity(f.quantity, c);
 }
 
 const QString kNumber = QStringLiteral(R"([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)");
@@ -66,9 +85,12 @@ QString displayError(const QString& what, const Design& d) {
     // Positions along q: the range and the operating point are always in q units.
     static const QRegularExpression range(QStringLiteral(R"(range \[(%1), (%1)\])").arg(kNumber));
     message = convert(message, range, units::forCoordinate(c), QStringLiteral("range [%1, %2]"));
-    if (path == QStringLiteral("range")) {
+    // A relation between two values of one field names the pair ("range: … got [a, b]"): both
+    // in the field's unit.
+    if (const DesignField* f = path.isEmpty() ? nullptr : pairField(path)) {
         static const QRegularExpression pair(QStringLiteral(R"(got \[(%1), (%1)\])").arg(kNumber));
-        message = convert(message, pair, units::forCoordinate(c), QStringLiteral("got [%1, %2]"));
+        if (const units::DisplayUnit unit = unitOf(*f, c); !unit.symbol.isEmpty())
+            message = convert(message, pair, unit, QStringLiteral("got [%1, %2]"));
     }
     if (p) {
         const units::DisplayUnit unit =
