@@ -12,6 +12,8 @@
 #include <QTextStream>
 #include <qcustomplot.h>
 
+#include <cmath>
+
 #include <algorithm>
 
 namespace isolab {
@@ -90,6 +92,24 @@ QString PlotExport::csv(QCustomPlot* plot) {
                    csvCell(c.header + QStringLiteral(": ") + yl);
         cols.push_back(c);
     }
+    // Parametric curves too (a harmonic-balance branch goes back in frequency at its folds), in
+    // their own order; a NaN between pieces stays an empty row.
+    for (int i = 0; i < plot->plottableCount(); ++i) {
+        auto* cv = qobject_cast<QCPCurve*>(plot->plottable(i));
+        if (!cv || !cv->visible() || cv->data()->isEmpty())
+            continue;
+        Column c;
+        c.header = cv->name().isEmpty() ? QStringLiteral("curve %1").arg(i + 1) : cv->name();
+        for (const QCPCurveData& p : *cv->data()) {
+            c.x.push_back(p.key);
+            c.y.push_back(p.value);
+        }
+        const QString xl = axisName(cv->keyAxis(), "x"), yl = axisName(cv->valueAxis(), "y");
+        c.header = csvCell(c.header + QStringLiteral(": ") + xl) + QLatin1Char(',') +
+                   csvCell(c.header + QStringLiteral(": ") + yl);
+        cols.push_back(c);
+    }
+    auto number = [](double v) { return std::isnan(v) ? QString() : QString::number(v, 'g', 12); };
     QString out;
     QTextStream s(&out);
     QStringList head;
@@ -103,7 +123,7 @@ QString PlotExport::csv(QCustomPlot* plot) {
         QStringList cells;
         for (const Column& c : cols) {
             if (r < c.x.size()) {
-                cells << QString::number(c.x[r], 'g', 12) << QString::number(c.y[r], 'g', 12);
+                cells << number(c.x[r]) << number(c.y[r]);
             } else {
                 cells << QString() << QString();
             }

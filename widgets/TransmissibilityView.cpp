@@ -58,7 +58,8 @@ QList<double> stableCrossings(const FrfBranch& b, double f) {
     for (std::size_t i = 0; i + 1 < n; ++i) {
         const double x0 = b.frequencyHz[i], x1 = b.frequencyHz[i + 1];
         const double y0 = b.transmissibility[i], y1 = b.transmissibility[i + 1];
-        const bool stable = i + 1 >= b.stable.size() || (b.stable[i] && b.stable[i + 1]);
+        // As drawn (FrfCurves): a segment has the stability of the point it leads to.
+        const bool stable = i + 1 >= b.stable.size() || b.stable[i + 1];
         if (!stable || f < std::min(x0, x1) || f >= std::max(x0, x1) || !(y0 > 0) || !(y1 > 0) ||
             !(std::min(x0, x1) > 0))
             continue;
@@ -190,18 +191,18 @@ TransmissibilityView::TransmissibilityView(QWidget* parent) : QWidget(parent) {
     m_original->setName(tr("Original alone (linear)"));
     m_original->setPen(QPen(plot::originalColor(), 1.6));
     m_combined = m_plot->addGraph();
-    m_combined->setName(tr("Combined, linear"));
+    m_combined->setName(tr("Combined (linear)"));
     m_combined->setPen(QPen(QColor(150, 150, 150), 1.0));
-    m_hbStable = makeCurve(m_plot, QPen(plot::totalColor(), 2.2), tr("Combined, harmonic balance"));
+    m_hbStable = makeCurve(m_plot, QPen(plot::totalColor(), 2.2), tr("Combined (harmonic balance)"));
     m_hbUnstable = makeCurve(m_plot, QPen(plot::totalColor(), 1.6, Qt::DashLine), tr("unstable"));
     // The time domain: points over the curve, the check of the harmonic balance.
     m_up = m_plot->addGraph();
-    m_up->setName(tr("Time, sweep up"));
+    m_up->setName(tr("Time domain up"));
     m_up->setLineStyle(QCPGraph::lsNone);
     // Small and hollow: 200 of them must not hide the curve they check.
     m_up->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssTriangle, plot::addedColor(), 4));
     m_down = m_plot->addGraph();
-    m_down->setName(tr("Time, sweep down"));
+    m_down->setName(tr("Time domain down"));
     m_down->setLineStyle(QCPGraph::lsNone);
     m_down->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssTriangleInverted, plot::stableColor(), 4));
     m_unity = m_plot->addGraph();

@@ -124,7 +124,7 @@ QList<OptionSpec> frfOptions() {
           "harmonic balance"},
          {"--direction", "up|down|both", "sweep direction of the time method (default both)"},
          {"--harmonics", "H",
-          "harmonics of the hb method (default 7); hb follows the branch connected to the "
+          "harmonics of the hb method (default: the design's excitation.harmonics, 7 unless it says otherwise); hb follows the branch connected to the "
           "response at f_min: detached branches (isolas) are not searched for"},
          {"--frequencies", "F1,F2,...", "frequencies in Hz (default: the design's excitation grid)"},
          {"--amplitude", "Y", "base amplitude (default: excitation.amplitude of the design)"},
@@ -154,12 +154,14 @@ int runFrf(const QStringList& args, Io& io) {
     fo.force = opt.number("--force", 0);
     if (fo.force < 0)
         throw usageError("--force: must be positive");
-    const double harmonics = opt.number("--harmonics", 7);
-    if (!(harmonics >= 1 && harmonics <= 64) || harmonics != std::floor(harmonics))
-        throw usageError("--harmonics: expected a whole number from 1 to 64");
-    fo.harmonics = static_cast<int>(harmonics);
+    const double harmonics = opt.number("--harmonics", 0); // 0: the design's (default 7)
+    if (opt.has("--harmonics") &&
+        (!(harmonics >= 1 && harmonics <= kMaxHarmonics) || harmonics != std::floor(harmonics)))
+        throw usageError(QStringLiteral("--harmonics: expected a whole number from 1 to %1")
+                             .arg(kMaxHarmonics));
 
     const ProjectDocument doc = loadProject(opt.file(), io);
+    fo.harmonics = harmonics > 0 ? static_cast<int>(harmonics) : doc.design.excitation.harmonics;
     const Model model = Model::build(doc.design);
     const StaticResult st = analyzeStatics(model);
     const FrfResult r = computeFrf(model, st, fo);

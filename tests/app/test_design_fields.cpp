@@ -42,6 +42,7 @@ Design richDesign() {
     d.operatingPoint = 0;
     d.excitation.kind = ExcitationKind::Force;
     d.excitation.force = 10;
+    d.excitation.harmonics = 9;
     RandomExcitation r;
     r.psd = {{{1.0, 0.1}}, {{10.0, 0.1}}};
     r.duration = 60;

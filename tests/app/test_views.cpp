@@ -252,12 +252,18 @@ private slots:
             QVERIFY(cols >= 2);
             QCOMPARE(static_cast<int>(lines[1].count(',')) + 1, cols);
         }
-        // Transmissibility: two linear curves of 200 points.
+        // Transmissibility: two linear curves of 200 points and the harmonic-balance branch (its
+        // stable pieces; the rows run to the longest column).
         QFile csv(m_dir.filePath("plot0.csv"));
         QVERIFY(csv.open(QIODevice::ReadOnly | QIODevice::Text));
         const QStringList lines = QString::fromUtf8(csv.readAll()).split('\n', Qt::SkipEmptyParts);
-        QCOMPARE(lines.size(), 201);
+        const auto& hb = w.analysisDocks()->harmonicBalance();
+        QVERIFY(hb);
+        const auto stable = w.analysisDocks()->transmissibilityView()->series(
+            TransmissibilityView::Series::HbStable);
+        QCOMPARE(lines.size(), 1 + std::max<qsizetype>(200, stable.size()));
         QVERIFY(lines[0].startsWith("Original alone (linear): Frequency (Hz)"));
+        QVERIFY2(lines[0].contains("Combined (harmonic balance): Frequency (Hz)"), qPrintable(lines[0]));
     }
 
     /// Not a test of behaviour: with ISOLAB_SHOT_DIR set, screenshots after the time domain ends.

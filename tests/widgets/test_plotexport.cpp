@@ -83,7 +83,7 @@ private slots:
         r.up.transmissibility = {1, 0.01};
         v.setLinear(std::nullopt, r);
         // Log-log interpolation: half way in log f is half way in log T.
-        QVERIFY2(v.readoutAt(std::sqrt(10.0)).contains("combined 0.1"), qPrintable(v.readoutAt(3.1623)));
+        QVERIFY2(v.readoutAt(std::sqrt(10.0)).contains("linear 0.1"), qPrintable(v.readoutAt(3.1623)));
         QCOMPARE(v.series(isolab::TransmissibilityView::Series::CombinedLinear).size(), 2);
         v.setDb(true);
         QVERIFY(v.readoutAt(std::sqrt(10.0)).contains("-20.0 dB"));
