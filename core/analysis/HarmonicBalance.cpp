@@ -26,6 +26,7 @@ using Clock = std::chrono::steady_clock;
 
 constexpr double kTwoPi = 2 * std::numbers::pi;
 constexpr int kMaxNewton = 12;
+constexpr double kNewtonTol = 1e-8; // last Newton step, relative to max(1, |x|∞)
 constexpr double kDsMax = 1.0, kDsMin = 1e-7, kDsStart = 0.25;
 constexpr double kMaxTurn = 0.25; // rad between consecutive tangents
 constexpr int kMaxPoints = 20000;
@@ -39,34 +40,37 @@ std::string hz(double f) {
 
 class Tracer {
 public:
-    explicit Tracer(const detail::HbSystem& sys) : m_sys(sys), m_N(sys.unknowns()) {}
+    explicit Tracer(const detail::HbSystem& sys)
+        : m_sys(sys), m_N(sys.unknowns()), m_aug(m_N + 1, m_N + 1), m_rhs(m_N + 1),
+          m_d(m_N + 1) {}
 
-    /// Newton on R(y) = 0 with t·(y − y0) = s; `its` the iterations used.
-    bool correct(Vec& y, const Vec& t, const Vec& y0, double s, int& its) const {
-        Vec r;
-        Mat J, aug(m_N + 1, m_N + 1);
-        Vec rhs(m_N + 1);
+    /// Newton on R(y) = 0 with t·(y − y0) = s; `its` the iterations used. On success `tn`
+    /// (if given) is the unit tangent there, oriented like t, from the last factorization.
+    /// Converged when the step is below kNewtonTol: Newton converges quadratically, so the
+    /// point after that step is accurate to about its square, and the last Jacobian (one step
+    /// away) serves the tangent and the stability without another evaluation.
+    bool correct(Vec& y, const Vec& t, const Vec& y0, double s, int& its, Vec* tn = nullptr) {
         for (its = 1; its <= kMaxNewton; ++its) {
-            if (!m_sys.residual(y, r, &J))
+            if (!m_sys.residual(y, m_r, &m_J))
                 return false;
-            aug.topRows(m_N) = J;
-            aug.row(m_N) = t.transpose();
-            rhs.head(m_N) = -r;
-            rhs[m_N] = -(t.dot(y - y0) - s);
-            const Vec d = aug.partialPivLu().solve(rhs);
-            if (!d.allFinite())
+            m_aug.topRows(m_N) = m_J;
+            m_aug.row(m_N) = t.transpose();
+            m_lu.compute(m_aug);
+            m_rhs.head(m_N) = -m_r;
+            m_rhs[m_N] = -(t.dot(y - y0) - s);
+            m_d.noalias() = m_lu.solve(m_rhs);
+            if (!m_d.allFinite())
                 return false;
-            y += d;
+            y += m_d;
             const double size = std::max(1.0, y.head(m_N).lpNorm<Eigen::Infinity>());
-            if (d.lpNorm<Eigen::Infinity>() < 1e-11 * size)
-                return m_sys.residual(y, r, nullptr) &&
-                       r.lpNorm<Eigen::Infinity>() < 1e-8 * size;
+            if (m_d.lpNorm<Eigen::Infinity>() < kNewtonTol * size)
+                return !tn || tangentFromLu(t, *tn);
         }
         return false;
     }
 
     /// Newton at fixed μ = y[N].
-    bool correctAt(Vec& y, double mu) const {
+    bool correctAt(Vec& y, double mu) {
         Vec e = Vec::Zero(m_N + 1);
         e[m_N] = 1;
         y[m_N] = mu;
@@ -75,17 +79,21 @@ public:
     }
 
     /// Unit tangent of the branch at y, oriented like `prev`.
-    bool tangent(const Vec& y, const Vec& prev, Vec& t) const {
-        Vec r;
-        Mat J;
-        if (!m_sys.residual(y, r, &J))
+    bool tangent(const Vec& y, const Vec& prev, Vec& t) {
+        if (!m_sys.residual(y, m_r, &m_J))
             return false;
-        Mat aug(m_N + 1, m_N + 1);
-        aug.topRows(m_N) = J;
-        aug.row(m_N) = prev.transpose();
-        Vec rhs = Vec::Zero(m_N + 1);
-        rhs[m_N] = 1;
-        t = aug.partialPivLu().solve(rhs);
+        m_aug.topRows(m_N) = m_J;
+        m_aug.row(m_N) = prev.transpose();
+        m_lu.compute(m_aug);
+        return tangentFromLu(prev, t);
+    }
+
+private:
+    /// [J; prevᵀ] t = e_N with the current factorization, normalized and oriented.
+    bool tangentFromLu(const Vec& prev, Vec& t) {
+        m_rhs.setZero();
+        m_rhs[m_N] = 1;
+        t = m_lu.solve(m_rhs);
         const double n = t.norm();
         if (!(n > 0) || !t.allFinite())
             return false;
@@ -95,9 +103,12 @@ public:
         return true;
     }
 
-private:
     const detail::HbSystem& m_sys;
     int m_N;
+    Vec m_r;
+    Mat m_J, m_aug;
+    Vec m_rhs, m_d;
+    Eigen::PartialPivLU<Mat> m_lu;
 };
 
 struct FoldSeed {
@@ -151,7 +162,7 @@ HbBranch traceHarmonicBalance(const Model& model, const StaticResult& statics,
     const double fRef = statics.operatingPoint->fnHz > 0 ? statics.operatingPoint->fnHz
                                                          : std::sqrt(fMin * fMax);
     const detail::HbSystem sys(model, statics, out.harmonics, force, drive, fRef, logStep);
-    const Tracer tr(sys);
+    Tracer tr(sys);
     const int N = sys.unknowns();
     const double L = sys.length();
     const double muMin = sys.mu(kTwoPi * fMin), muMax = sys.mu(kTwoPi * fMax);
@@ -165,7 +176,7 @@ HbBranch traceHarmonicBalance(const Model& model, const StaticResult& statics,
         for (int i = 0; i < N; ++i)
             p.coefficients[static_cast<std::size_t>(i)] = L * y[i];
         sys.outputs(y, p.transmissibility, p.responseAmplitude);
-        p.multipliers = sys.floquet(y);
+        p.multipliers = sys.hill(y);
         p.stable = std::abs(p.multipliers[0]) <= 1 + kStableTol &&
                    std::abs(p.multipliers[1]) <= 1 + kStableTol;
         p.arcLength = arc;
@@ -216,7 +227,7 @@ HbBranch traceHarmonicBalance(const Model& model, const StaticResult& statics,
             Vec ys = ya + (yb - ya) * ((s - a) / (b - a));
             Vec ts;
             int its = 0;
-            if (!tr.correct(ys, t0, y0, s, its) || !tr.tangent(ys, t0, ts))
+            if (!tr.correct(ys, t0, y0, s, its, &ts))
                 break;
             const double gs = ts[N];
             if ((gs > 0) == (gb > 0)) {
@@ -266,8 +277,7 @@ HbBranch traceHarmonicBalance(const Model& model, const StaticResult& statics,
         }
         Vec yn = y + ds * t, tn;
         int its = 0;
-        bool ok = tr.correct(yn, t, y, ds, its) && tr.tangent(yn, t, tn) &&
-                  t.dot(tn) > std::cos(kMaxTurn);
+        bool ok = tr.correct(yn, t, y, ds, its, &tn) && t.dot(tn) > std::cos(kMaxTurn);
         if (ok && !sys.inside(yn, where)) {
             if (ds > 1e-3) {
                 ds /= 2;

@@ -12,7 +12,45 @@ namespace isolab::detail {
 
 namespace {
 constexpr double kTwoPi = 2 * std::numbers::pi;
+constexpr double kPi = std::numbers::pi;
+
+/// ∏_{h = first, first+1, …} [(1 − κ/h²)² + g²/h²]: the constant-coefficient modes above the
+/// truncation (|p(ih)|²/h⁴ of p(λ) = λ² + gλ + κ). Explicit factors while κ/h² is not small,
+/// then Σ log(1 + a/h² + κ²/h⁴) ≈ a/h² + (κ² − a²/2)/h⁴, a = g² − 2κ, summed in closed form.
+double tailProduct(double kappa, double g, double first) {
+    const int n = static_cast<int>(std::min(20000.0, 32 + 10 * std::ceil(std::sqrt(std::abs(kappa)))));
+    double logT = 0, h = first;
+    for (int i = 0; i < n; ++i, h += 1) {
+        const double u = 1 - kappa / (h * h);
+        logT += std::log(u * u + g * g / (h * h));
+    }
+    const double a = g * g - 2 * kappa, x = h - 0.5; // Σ_{j≥0} (h+j)^−p ≈ ∫_{h−½}^∞ x^−p dx
+    logT += a / x + (kappa * kappa - 0.5 * a * a) / (3 * x * x * x);
+    return std::exp(logT);
 }
+
+/// det of a factorized matrix as sign × exp(log|det|): no overflow for large H.
+double determinant(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu) {
+    double sign = lu.permutationP().determinant(), log = 0;
+    const Eigen::MatrixXd& U = lu.matrixLU();
+    for (Eigen::Index i = 0; i < U.rows(); ++i) {
+        sign = U(i, i) < 0 ? -sign : sign;
+        log += std::log(std::abs(U(i, i)));
+    }
+    return sign * std::exp(log);
+}
+
+/// Adds the linear operator D² + g D of one frequency m (rows ia = cos, ib = sin) and divides
+/// the two rows by m², so that det(L0) tends to a finite limit as the truncation grows.
+void addLinearNormalized(Eigen::MatrixXd& J, int ia, int ib, double m, double g) {
+    J(ia, ia) -= m * m;
+    J(ib, ib) -= m * m;
+    J(ia, ib) += g * m;
+    J(ib, ia) -= g * m;
+    J.row(ia) /= m * m;
+    J.row(ib) /= m * m;
+}
+} // namespace
 
 HbSystem::HbSystem(const Model& model, const StaticResult& statics, int harmonics, bool force,
                    double drive, double fRef, double logStep)
@@ -30,8 +68,14 @@ HbSystem::HbSystem(const Model& model, const StaticResult& statics, int harmonic
     m_S = m_A * m_wRef * m_wRef * m_L;
     m_E.resize(m_Ns, m_N);
     m_Einv.resize(m_N, m_Ns);
+    m_cosT.resize(2 * m_H + 2, m_Ns);
+    m_sinT.resize(2 * m_H + 2, m_Ns);
     for (int j = 0; j < m_Ns; ++j) {
         const double tau = kTwoPi * j / m_Ns;
+        for (int n = 0; n <= 2 * m_H + 1; ++n) {
+            m_cosT(n, j) = std::cos(n * tau) / m_Ns;
+            m_sinT(n, j) = std::sin(n * tau) / m_Ns;
+        }
         m_E(j, 0) = 1;
         m_Einv(0, j) = 1.0 / m_Ns;
         for (int k = 1; k <= m_H; ++k) {
@@ -41,29 +85,84 @@ HbSystem::HbSystem(const Model& model, const StaticResult& statics, int harmonic
             m_Einv(2 * k, j) = 2.0 / m_Ns * std::sin(k * tau);
         }
     }
+    m_lastY.resize(m_N + 1);
+    m_z.resize(m_Ns);
+    m_f.resize(m_Ns);
+    m_k.resize(m_Ns);
+    m_Cn.resize(2 * m_H + 2);
+    m_Sn.resize(2 * m_H + 2);
+    m_Jp.resize(m_N, m_N);
+    m_Ja.resize(m_N + 1, m_N + 1);
 }
 
 double HbSystem::omega(double mu) const { return m_wRef * std::exp(m_h * mu); }
 double HbSystem::mu(double omega) const { return std::log(omega / m_wRef) / m_h; }
 
-bool HbSystem::residual(const Eigen::VectorXd& y, Eigen::VectorXd& r, Eigen::MatrixXd* jac) const {
-    const Eigen::VectorXd x = y.head(m_N);
-    const double w = omega(y[m_N]);
-    const Eigen::VectorXd z = m_L * (m_E * x);
-    Eigen::VectorXd f(m_Ns), k(m_Ns);
+bool HbSystem::sample(const Eigen::VectorXd& y) const {
+    if (m_sampled && y.size() == m_lastY.size() && y == m_lastY)
+        return m_sampleOk;
+    m_lastY = y;
+    m_sampled = true;
+    m_sampleOk = false;
+    m_z.noalias() = m_E * y.head(m_N);
     for (int j = 0; j < m_Ns; ++j) {
-        const double q = m_qOp + z[j];
+        const double q = m_qOp + m_L * m_z[j];
         const double qc = std::clamp(q, m_bounds.lo, m_bounds.hi);
         const PointValue p = m_model->eval(Group::Total, qc);
         // Outside the well (a Newton iterate may overshoot) the force continues linearly.
-        f[j] = p.F - m_fOp + p.K * (q - qc);
-        k[j] = p.K;
-        if (!std::isfinite(f[j]) || !std::isfinite(k[j]))
+        m_f[j] = p.F - m_fOp + p.K * (q - qc);
+        m_k[j] = p.K;
+        if (!std::isfinite(m_f[j]) || !std::isfinite(m_k[j]))
             return false;
     }
+    m_Cn.noalias() = m_cosT * m_k;
+    m_Sn.noalias() = m_sinT * m_k;
+    m_sampleOk = true;
+    return true;
+}
+
+void HbSystem::galerkin(Eigen::Ref<Eigen::MatrixXd> G, double scale, bool antiperiodic) const {
+    // (1/Ns) Σ K cos nτ = C_n, (1/Ns) Σ K sin nτ = S_n, C_−n = C_n, S_−n = −S_n.
+    auto C = [&](int n) { return scale * m_Cn[std::abs(n)]; };
+    auto S = [&](int n) { return n < 0 ? -scale * m_Sn[-n] : scale * m_Sn[n]; };
+    if (!antiperiodic) {
+        // Basis 1, cos hτ, sin hτ; analysis weights 1/Ns (mean) and 2/Ns.
+        G(0, 0) = C(0);
+        for (int l = 1; l <= m_H; ++l) {
+            G(0, 2 * l - 1) = C(l);
+            G(0, 2 * l) = S(l);
+            G(2 * l - 1, 0) = 2 * C(l);
+            G(2 * l, 0) = 2 * S(l);
+        }
+        for (int h = 1; h <= m_H; ++h)
+            for (int l = 1; l <= m_H; ++l) {
+                G(2 * h - 1, 2 * l - 1) = C(h - l) + C(h + l);
+                G(2 * h - 1, 2 * l) = S(l + h) + S(l - h);
+                G(2 * h, 2 * l - 1) = S(h + l) + S(h - l);
+                G(2 * h, 2 * l) = C(h - l) - C(h + l);
+            }
+        return;
+    }
+    // Basis cos, sin((h−½)τ), h = 1 … H+1: the sum of two frequencies is h + l − 1.
+    for (int h = 1; h <= m_H + 1; ++h)
+        for (int l = 1; l <= m_H + 1; ++l) {
+            G(2 * h - 2, 2 * l - 2) = C(h - l) + C(h + l - 1);
+            G(2 * h - 2, 2 * l - 1) = S(h + l - 1) + S(l - h);
+            G(2 * h - 1, 2 * l - 2) = S(h + l - 1) + S(h - l);
+            G(2 * h - 1, 2 * l - 1) = C(h - l) - C(h + l - 1);
+        }
+}
+
+bool HbSystem::residual(const Eigen::VectorXd& y, Eigen::VectorXd& r, Eigen::MatrixXd* jac) const {
+    if (!sample(y))
+        return false;
+    const auto x = y.head(m_N);
+    const double w = omega(y[m_N]);
     // Linear part, harmonic by harmonic: D² = −k², D maps (a, b) to (k b, −k a).
     const double wr = w / m_wRef, cr = m_c / (m_A * m_wRef);
-    r = m_Einv * f / m_S;
+    r.resize(m_N);
+    r.noalias() = m_Einv * m_f;
+    r /= m_S;
     for (int h = 1; h <= m_H; ++h) {
         const double a = x[2 * h - 1], b = x[2 * h];
         r[2 * h - 1] += -h * h * wr * wr * a + cr * wr * h * b;
@@ -76,7 +175,7 @@ bool HbSystem::residual(const Eigen::VectorXd& y, Eigen::VectorXd& r, Eigen::Mat
     if (jac) {
         Eigen::MatrixXd& J = *jac;
         J.resize(m_N, m_N + 1);
-        J.leftCols(m_N) = m_Einv * (k.asDiagonal() * m_E) * (m_L / m_S);
+        galerkin(J.leftCols(m_N), m_L / m_S, false);
         J.col(m_N).setZero();
         const double dwr = wr * m_h; // d(ω/ω_ref)/dμ
         for (int h = 1; h <= m_H; ++h) {
@@ -190,6 +289,39 @@ std::array<std::complex<double>, 2> HbSystem::floquet(const Eigen::VectorXd& y) 
         stepper.do_step(sys, s, i * h, h);
     const double tr = s[0] + s[3], det = s[0] * s[3] - s[1] * s[2];
     const std::complex<double> disc = std::sqrt(std::complex<double>(0.25 * tr * tr - det));
+    return {0.5 * tr + disc, 0.5 * tr - disc};
+}
+
+std::array<std::complex<double>, 2> HbSystem::hill(const Eigen::VectorXd& y) const {
+    const bool near = m_sampled && m_sampleOk && y.size() == m_lastY.size() &&
+                      (y - m_lastY).lpNorm<Eigen::Infinity>() <=
+                          1e-7 * std::max(1.0, y.head(m_N).lpNorm<Eigen::Infinity>());
+    if (!near && !sample(y))
+        return {std::complex<double>(0), std::complex<double>(0)};
+    const double w = omega(m_lastY[m_N]);
+    const double g = m_c / (m_A * w), scale = 1 / (m_A * w * w);
+    const double kBar = scale * m_Cn[0];
+    galerkin(m_Jp, scale, false);
+    for (int h = 1; h <= m_H; ++h)
+        addLinearNormalized(m_Jp, 2 * h - 1, 2 * h, h, g);
+    galerkin(m_Ja, scale, true);
+    for (int h = 1; h <= m_H + 1; ++h)
+        addLinearNormalized(m_Ja, 2 * h - 2, 2 * h - 1, h - 0.5, g);
+    m_luP.compute(m_Jp);
+    m_luA.compute(m_Ja);
+    // det(I − M0) = 4 e^{−πg} |sinh πλ|² = 4π² e^{−πg} κ̄ ∏_{h≥1} [(1 − κ̄/h²)² + g²/h²]
+    // (λ a root of λ² + gλ + κ̄); the factors h ≤ H are the normalized det(L0_per), so the
+    // ratio leaves the tail. Likewise det(I + M0) = 4 e^{−πg} |cosh πλ|², half-integer h.
+    const double e = std::exp(-kPi * g);
+    const double P = determinant(m_luP) * 4 * kPi * kPi * e * tailProduct(kBar, g, m_H + 1);
+    const double Q = determinant(m_luA) * 4 * e * tailProduct(kBar, g, m_H + 1.5);
+    const double d = e * e;
+    // tr M from either determinant; each is exact where it vanishes (a multiplier at ±1), so
+    // each estimate is weighted by the other determinant's size.
+    const double trP = 1 + d - P, trQ = Q - 1 - d;
+    const double wP = std::abs(Q), wQ = std::abs(P);
+    const double tr = wP + wQ > 0 ? (wP * trP + wQ * trQ) / (wP + wQ) : trP;
+    const std::complex<double> disc = std::sqrt(std::complex<double>(0.25 * tr * tr - d));
     return {0.5 * tr + disc, 0.5 * tr - disc};
 }
 

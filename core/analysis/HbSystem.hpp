@@ -9,6 +9,11 @@
 ///     R = (A ω² D² x L + c ω D x L + AFT[f(z)] − P e_b1) / S,  f(z) = F(q_op + z) − F(q_op),
 /// with P = A Y ω² (base) or F0 (force). AFT: f sampled at Ns ≥ 4H+1 points of the period and
 /// transformed back; its Jacobian uses the model's exact K(q), so Newton is analytic.
+///
+/// The Jacobian's K part (and both Hill matrices) are Galerkin matrices of the sampled K,
+/// filled from K's discrete Fourier sums C_n, S_n (n ≤ 2H+1) by the product-to-sum identities:
+/// the same numbers as E⁺ diag(K) E at a fraction of the cost. The samples of the last orbit
+/// are kept (an HbSystem is used by one thread at a time).
 
 #include "analysis/DynamicsInternal.hpp"
 
@@ -48,13 +53,33 @@ public:
 
     /// Floquet multipliers: monodromy of A ξ'' + c ξ' + K(q_op + z(t)) ξ = 0 over one period,
     /// integrated by Boost.Odeint (classical Runge–Kutta, fixed step fine enough for the
-    /// orbit's largest K).
+    /// orbit's largest K). The independent check of `hill`, ~10× slower.
     std::array<std::complex<double>, 2> floquet(const Eigen::VectorXd& y) const;
+
+    /// Floquet multipliers by Hill's infinite determinants, truncated like the HB equations.
+    /// In τ = ωt the variational equation is ξ'' + g ξ' + κ(τ) ξ = 0, g = c/(Aω),
+    /// κ = K/(Aω²). Its monodromy M has det M = e^{−2πg} (Liouville), so tr M gives both
+    /// multipliers; tr M comes from
+    ///     det(I − M) = det(L_per) / det(L0_per) · det(I − M0),
+    ///     det(I + M) = det(L_anti) / det(L0_anti) · det(I + M0),
+    /// the (Hill–Forman) ratios of the operator L on periodic and on antiperiodic functions to
+    /// the constant-coefficient L0 (κ = mean κ), whose monodromy M0 is known in closed form.
+    /// L_per in the basis {1, cos hτ, sin hτ}_{h≤H} is the HB Jacobian itself, so a multiplier
+    /// crosses +1 exactly at the branch's folds; L_anti, in {cos, sin}((h−½)τ)_{h≤H+1}, has a
+    /// multiplier through −1 (period doubling) exactly where it is singular.
+    /// When y lies within 1e-7 (scaled) of the last orbit sampled by residual(), that orbit's
+    /// samples are used (a converged Newton point differs from its last iterate by less).
+    std::array<std::complex<double>, 2> hill(const Eigen::VectorXd& y) const;
 
     const WellBounds& bounds() const { return m_bounds; }
 
 private:
     double zAt(const Eigen::VectorXd& y, double tau) const;
+    /// Samples f and K on the orbit of y and K's Fourier sums; memoized on y.
+    bool sample(const Eigen::VectorXd& y) const;
+    /// scale × the Galerkin matrix of the sampled K: periodic basis (N × N) or antiperiodic
+    /// basis (N+1 × N+1), into the top-left corner of G.
+    void galerkin(Eigen::Ref<Eigen::MatrixXd> G, double scale, bool antiperiodic) const;
 
     const Model* m_model;
     WellBounds m_bounds;
@@ -65,6 +90,13 @@ private:
     double m_wRef, m_h, m_L, m_S;
     Eigen::MatrixXd m_E;    ///< synthesis, Ns × N
     Eigen::MatrixXd m_Einv; ///< analysis, N × Ns
+    Eigen::MatrixXd m_cosT, m_sinT; ///< cos nτ_j / Ns, sin nτ_j / Ns, n = 0 … 2H+1 (rows)
+
+    // The last orbit sampled and scratch space (no allocation per call).
+    mutable Eigen::VectorXd m_lastY, m_z, m_f, m_k, m_Cn, m_Sn;
+    mutable bool m_sampled = false, m_sampleOk = false;
+    mutable Eigen::MatrixXd m_Jp, m_Ja;
+    mutable Eigen::PartialPivLU<Eigen::MatrixXd> m_luP, m_luA;
 };
 
 } // namespace isolab::detail
