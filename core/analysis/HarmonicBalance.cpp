@@ -26,7 +26,8 @@ using Clock = std::chrono::steady_clock;
 
 constexpr double kTwoPi = 2 * std::numbers::pi;
 constexpr int kMaxNewton = 12;
-constexpr double kNewtonTol = 1e-8; // last Newton step, relative to max(1, |x|∞)
+constexpr double kNewtonTol = 1e-8;   // last Newton step, relative to max(1, |x|∞)
+constexpr double kNewtonFloor = 1e-6; // … or a step that no longer shrinks, below this
 constexpr double kDsMax = 1.0, kDsMin = 1e-7, kDsStart = 0.25;
 constexpr double kMaxTurn = 0.25; // rad between consecutive tangents
 constexpr int kMaxPoints = 20000;
@@ -48,8 +49,12 @@ public:
     /// (if given) is the unit tangent there, oriented like t, from the last factorization.
     /// Converged when the step is below kNewtonTol: Newton converges quadratically, so the
     /// point after that step is accurate to about its square, and the last Jacobian (one step
-    /// away) serves the tangent and the stability without another evaluation.
+    /// away) serves the tangent and the stability without another evaluation. Also converged
+    /// when the steps stop shrinking below kNewtonFloor: the rounding floor of f = F(q) − F(q_op)
+    /// where F holds large cancelling parts (LaCoste: spring and weight moments ≈ 5 N·m against
+    /// a residual scale of 2.5e-6 N·m leave steps of ~1e-10 whatever the iterate).
     bool correct(Vec& y, const Vec& t, const Vec& y0, double s, int& its, Vec* tn = nullptr) {
+        double last = std::numeric_limits<double>::infinity();
         for (its = 1; its <= kMaxNewton; ++its) {
             if (!m_sys.residual(y, m_r, &m_J))
                 return false;
@@ -63,8 +68,10 @@ public:
                 return false;
             y += m_d;
             const double size = std::max(1.0, y.head(m_N).lpNorm<Eigen::Infinity>());
-            if (m_d.lpNorm<Eigen::Infinity>() < kNewtonTol * size)
+            const double step = m_d.lpNorm<Eigen::Infinity>();
+            if (step < kNewtonTol * size || (step < kNewtonFloor * size && step > 0.25 * last))
                 return !tn || tangentFromLu(t, *tn);
+            last = step;
         }
         return false;
     }
