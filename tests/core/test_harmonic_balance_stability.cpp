@@ -1,0 +1,290 @@
+// Harmonic-balance stability and the bundled examples that once disagreed, against
+// computations written here: the Floquet multipliers of each HB point from a monodromy matrix
+// integrated in this file (Dormand–Prince, tight tolerances) against the production Hill
+// determinants; long direct integrations of the equation of motion started on the HB orbits;
+// the stepped sine on a grid fine enough to resolve a narrow hysteresis; the linear closed form.
+#include "analysis/Dynamics.hpp"
+#include "analysis/HarmonicBalance.hpp"
+#include "model/Catalogue.hpp"
+
+#include <QtTest>
+
+#include <boost/numeric/odeint.hpp>
+
+#include <cmath>
+#include <complex>
+#include <numbers>
+
+using namespace isolab;
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+namespace odeint = boost::numeric::odeint;
+
+/// resources/examples/carrella-qzs.isolab (default grid 0.05–20 Hz, 200 points).
+Design carrellaExample() {
+    Design d;
+    d.payload.mass = 20;
+    ElementData v = defaultElement("linear_spring");
+    v.numbers["stiffness"] = 10000;
+    v.balance = {"preload"};
+    v.numbers.erase("preload");
+    d.original.push_back(v);
+    ElementData o = defaultElement("oblique_springs");
+    o.numbers = {{"count", 2}, {"stiffness", 4950}, {"free_length", 0.1}, {"span", 0.05}};
+    d.added.push_back(o);
+    d.viscousDamping = 10;
+    d.range = {-0.05, 0.05};
+    d.excitation = {0.001, 0.05, 20, 200};
+    return d;
+}
+
+/// The NLvib Duffing example (see test_harmonic_balance.cpp), force excited.
+Design nlvibDuffing() {
+    Design d;
+    d.payload.mass = 1;
+    d.payload.orientation = Orientation::Horizontal;
+    ElementData p = defaultElement("polynomial");
+    p.numbers = {{"k1", 1.0}, {"k2", 0}, {"k3", 0.1}, {"k5", 0}};
+    d.original.push_back(p);
+    d.viscousDamping = 0.05;
+    d.range = {-20, 20};
+    d.excitation = {0.001, 0.5 / (2 * kPi), 2.0 / (2 * kPi), 100};
+    d.excitation.kind = ExcitationKind::Force;
+    d.excitation.force = 0.18;
+    return d;
+}
+
+/// resources/examples/series-negative-stiffness.isolab: 5 kg on K0 = 150 N/m, in parallel a
+/// 100 N/m spring in series with two oblique springs of negative stiffness.
+Design seriesNegativeStiffness() {
+    Design d;
+    d.payload.mass = 5;
+    ElementData k0 = defaultElement("linear_spring");
+    k0.numbers["stiffness"] = 150;
+    k0.balance = {"preload"};
+    k0.numbers.erase("preload");
+    d.original.push_back(k0);
+    ElementData k1 = defaultElement("linear_spring");
+    k1.numbers = {{"stiffness", 100}, {"preload", 0}};
+    k1.balance.clear();
+    ElementData n = defaultElement("oblique_springs");
+    n.numbers = {{"count", 2}, {"stiffness", 50}, {"free_length", 0.05}, {"span", 0.032258}};
+    ElementData s;
+    s.type = "series";
+    s.children = {k1, n};
+    d.added.push_back(s);
+    d.viscousDamping = 2;
+    d.range = {-0.01, 0.01};
+    d.excitation = {0.0005, 0.05, 10, 200};
+    return d;
+}
+
+/// resources/examples/lacoste.isolab: a 1 kg boom (0.5 m, rotation) on a zero-length spring,
+/// fn = 0.05 Hz, grid 0.005–2 Hz.
+Design lacosteExample() {
+    Design d;
+    d.payload.mass = 1;
+    d.payload.coordinate = Coordinate::Rotation;
+    d.payload.arm = 0.5;
+    ElementData z = defaultElement("zero_length_spring");
+    z.numbers = {{"stiffness", 98.101241189}, {"free_length", 0}, {"anchor_radius", 0.2},
+                 {"anchor_tilt", 0.005030337}, {"attach_radius", 0.25}};
+    z.balance.clear();
+    d.original.push_back(z);
+    d.viscousDamping = 0.002;
+    d.range = {-0.3, 0.3};
+    d.excitation = {0.0001, 0.005, 2, 200};
+    return d;
+}
+
+HbBranch traceHb(const Model& m, int harmonics = 7) {
+    FrfOptions o;
+    o.method = FrfMethod::HarmonicBalance;
+    o.harmonics = harmonics;
+    return traceHarmonicBalance(m, analyzeStatics(m), o);
+}
+
+/// Floquet multipliers of an HB orbit: the monodromy of A ξ'' + c ξ' + K(q_op + z(t)) ξ = 0
+/// over one period, both columns integrated at once by adaptive Dormand–Prince.
+std::array<std::complex<double>, 2> monodromy(const Model& m, const StaticResult& st,
+                                              const HbPoint& p) {
+    using State = std::array<double, 4>;
+    const double A = st.operatingPoint->inertia, c = m.design().viscousDamping;
+    const double qOp = st.operatingPoint->q;
+    auto sys = [&](const State& s, State& ds, double t) {
+        const double K = m.eval(Group::Total, qOp + hbState(p, t)[0]).K;
+        ds[0] = s[1];
+        ds[1] = -(c * s[1] + K * s[0]) / A;
+        ds[2] = s[3];
+        ds[3] = -(c * s[3] + K * s[2]) / A;
+    };
+    State s{1, 0, 0, 1};
+    const double T = 1 / p.frequencyHz;
+    // ξ' scaled by T: the columns then have comparable sizes.
+    odeint::integrate_adaptive(odeint::make_controlled(1e-11, 1e-11, odeint::runge_kutta_dopri5<State>()),
+                               sys, s, 0.0, T, T / 400);
+    const double tr = s[0] + s[3], det = s[0] * s[3] - s[1] * s[2];
+    const std::complex<double> disc = std::sqrt(std::complex<double>(0.25 * tr * tr - det));
+    return {0.5 * tr + disc, 0.5 * tr - disc};
+}
+
+double largest(const std::array<std::complex<double>, 2>& mu) {
+    return std::max(std::abs(mu[0]), std::abs(mu[1]));
+}
+
+/// Hill (production) against the monodromy at every point: the largest |multiplier| within
+/// `tol`, the same stable/unstable verdict wherever the monodromy's is clear by more than
+/// `tol`, and instability exactly between the two folds (in arc-length order).
+void checkHillAgainstFloquet(const Design& d, double tol) {
+    const Model m = Model::build(d);
+    const StaticResult st = analyzeStatics(m);
+    const HbBranch b = traceHb(m);
+    QCOMPARE(b.status, Status::Ok);
+    QCOMPARE(b.folds.size(), std::size_t(2));
+    double worst = 0;
+    int unstable = 0;
+    for (std::size_t i = 0; i < b.points.size(); ++i) {
+        const HbPoint& p = b.points[i];
+        const double f = largest(monodromy(m, st, p)), h = largest(p.multipliers);
+        worst = std::max(worst, std::abs(f - h));
+        QVERIFY2(std::abs(f - h) < tol,
+                 qPrintable(QString("%1 Hz: Hill %2, Floquet %3").arg(p.frequencyHz).arg(h).arg(f)));
+        if (std::abs(f - 1) > tol)
+            QVERIFY2(p.stable == (f < 1),
+                     qPrintable(QString("%1 Hz: Floquet %2").arg(p.frequencyHz).arg(f)));
+        const bool middle = i > b.folds[0].before && i <= b.folds[1].before;
+        QVERIFY2(p.stable == !middle, qPrintable(QString("point %1 at %2 Hz").arg(i).arg(p.frequencyHz)));
+        unstable += middle ? 1 : 0;
+    }
+    QVERIFY(unstable >= 5);
+    qInfo("%zu points, %d unstable, max | |mu|Hill - |mu|Floquet | = %.2e", b.points.size(),
+          unstable, worst);
+}
+
+/// T = |X1|/Y and the fundamental of z over the last period of a direct integration of
+/// A z'' + c z' + F(q_op + z) − F(q_op) = A Y ω² sin ωt from z(0), z'(0), `periods` periods.
+std::array<double, 2> integrateBase(const Model& m, const StaticResult& st, double fHz,
+                                    std::array<double, 2> s, int periods) {
+    using State = std::array<double, 2>;
+    const double A = st.operatingPoint->inertia, c = m.design().viscousDamping;
+    const double qOp = st.operatingPoint->q, fOp = m.eval(Group::Total, qOp).F;
+    const double Y = m.design().excitation.amplitude, w = 2 * kPi * fHz, T = 1 / fHz;
+    auto sys = [&](const State& x, State& dx, double t) {
+        dx[0] = x[1];
+        dx[1] = (A * Y * w * w * std::sin(w * t) - c * x[1] - (m.eval(Group::Total, qOp + x[0]).F - fOp)) / A;
+    };
+    auto stepper = odeint::make_dense_output(1e-10, 1e-10, odeint::runge_kutta_dopri5<State>());
+    State x = s;
+    odeint::integrate_adaptive(stepper, sys, x, 0.0, (periods - 1) * T, T / 200);
+    // The last period by the trapezoidal rule on 400 samples (spectral for a periodic z).
+    double a = 0, b = 0;
+    const int n = 400;
+    const double t0 = (periods - 1) * T;
+    for (int j = 0; j < n; ++j) {
+        const double t = t0 + T * j / n;
+        odeint::integrate_adaptive(stepper, sys, x, j == 0 ? t0 : t - T / n, t, T / 200);
+        a += 2.0 / n * x[0] * std::cos(w * t);
+        b += 2.0 / n * x[0] * std::sin(w * t);
+    }
+    return {std::hypot(a, b + Y) / Y, std::hypot(a, b)}; // x = z + Y sin ωt
+}
+
+} // namespace
+
+class TestHarmonicBalanceStability : public QObject {
+    Q_OBJECT
+private slots:
+    void hillAgreesWithFloquetAlongCarrellaQzs() { checkHillAgainstFloquet(carrellaExample(), 1e-3); }
+
+    void hillAgreesWithFloquetAlongDuffing() { checkHillAgainstFloquet(nlvibDuffing(), 1e-3); }
+
+    void seriesNegativeStiffnessIsBistableBetweenTheFolds() {
+        // The HB folds (0.4563 and 0.4661 Hz) lie between two points of the default grid
+        // (0.4557, 0.4680 Hz), so the stepped sine on that grid sees the same T up and down
+        // and reports no jump. Both HB stable branches are real: started on either, a long
+        // direct integration at a frequency between the folds stays on it.
+        const Model m = Model::build(seriesNegativeStiffness());
+        const StaticResult st = analyzeStatics(m);
+        const HbBranch b = traceHb(m);
+        QCOMPARE(b.status, Status::Ok);
+        QCOMPARE(b.folds.size(), std::size_t(2));
+        const double fDown = b.folds[0].frequencyHz, fUp = b.folds[1].frequencyHz;
+        QVERIFY(b.folds[0].jumpDown && !b.folds[1].jumpDown);
+        QVERIFY2(fDown > 0.4557 && fDown < 0.4680 && fUp > 0.4557 && fUp < 0.4680,
+                 qPrintable(QString("%1, %2").arg(fDown).arg(fUp)));
+        const double fMid = 0.5 * (fDown + fUp);
+        // The stable HB points nearest fMid on the upper and on the lower branch.
+        std::size_t upper = 0, lower = b.points.size() - 1;
+        for (std::size_t i = 0; i <= b.folds[0].before; ++i)
+            if (std::abs(b.points[i].frequencyHz - fMid) < std::abs(b.points[upper].frequencyHz - fMid))
+                upper = i;
+        for (std::size_t i = b.folds[1].before + 1; i < b.points.size(); ++i)
+            if (std::abs(b.points[i].frequencyHz - fMid) < std::abs(b.points[lower].frequencyHz - fMid))
+                lower = i;
+        for (std::size_t idx : {upper, lower}) {
+            const HbPoint& p = b.points[idx];
+            QVERIFY(p.stable);
+            // At the point's own frequency, from its state, 150 periods (the transient decays
+            // by e^{−ζωn t}, ζωn ≈ 0.2 /s: 1e-6 after ~70 s).
+            const auto [T, Z] = integrateBase(m, st, p.frequencyHz, hbState(p, 0), 150);
+            QVERIFY2(std::abs(T / p.transmissibility - 1) < 1e-4,
+                     qPrintable(QString("%1 Hz: time %2, HB %3").arg(p.frequencyHz).arg(T).arg(p.transmissibility)));
+            QVERIFY(std::abs(Z / p.responseAmplitude - 1) < 1e-4);
+        }
+        QVERIFY(b.points[upper].transmissibility > 2 * b.points[lower].transmissibility);
+        // The stepped sine on a 1 mHz grid resolves the hysteresis: the same jumps to 0.1 %.
+        FrfOptions o;
+        o.method = FrfMethod::Time;
+        for (int i = 0; i <= 25; ++i)
+            o.frequenciesHz.push_back(0.45 + 0.001 * i);
+        const FrfResult td = computeFrf(m, st, o);
+        QCOMPARE(td.status, Status::Ok);
+        QVERIFY(td.summary.jumpDownHz && td.summary.jumpUpHz);
+        QVERIFY2(std::abs(*td.summary.jumpDownHz / fDown - 1) < 1e-3,
+                 qPrintable(QString("%1 vs %2").arg(*td.summary.jumpDownHz).arg(fDown)));
+        QVERIFY2(std::abs(*td.summary.jumpUpHz / fUp - 1) < 1e-3,
+                 qPrintable(QString("%1 vs %2").arg(*td.summary.jumpUpHz).arg(fUp)));
+    }
+
+    void lacosteTracesFromItsLowestFrequency() {
+        // f_min = fn/10: the force is a difference of ~5 N·m moments, far above the 2.5e-6 N·m
+        // residual scale, so Newton stops at the rounding floor instead of a fixed 1e-11.
+        const Model m = Model::build(lacosteExample());
+        const StaticResult st = analyzeStatics(m);
+        FrfOptions o;
+        o.method = FrfMethod::HarmonicBalance;
+        const FrfResult r = computeFrf(m, st, o);
+        QCOMPARE(r.status, Status::Ok);
+        QCOMPARE(r.up.frequencyHz.front(), 0.005);
+        QVERIFY(std::abs(r.up.frequencyHz.back() / 2.0 - 1) < 1e-12);
+        // Far below and far above resonance the stroke is tiny: the linear closed form.
+        const double K = st.operatingPoint->stiffness, A = st.operatingPoint->inertia, c = 0.002;
+        int compared = 0;
+        for (std::size_t i = 0; i < r.up.frequencyHz.size(); ++i) {
+            const double f = r.up.frequencyHz[i], w = 2 * kPi * f;
+            if (f > 0.02 && f < 0.5)
+                continue;
+            const double T = std::hypot(K, c * w) / std::hypot(K - A * w * w, c * w);
+            QVERIFY2(std::abs(r.up.transmissibility[i] / T - 1) < 1e-5,
+                     qPrintable(QString("%1 Hz: HB %2, linear %3").arg(f).arg(r.up.transmissibility[i]).arg(T)));
+            ++compared;
+        }
+        QVERIFY(compared > 50);
+        // At the peak (a stroke of ~4 mrad) a direct integration from the HB orbit stays on it.
+        const HbBranch b = traceHb(m);
+        std::size_t peak = 0;
+        for (std::size_t i = 0; i < b.points.size(); ++i)
+            if (b.points[i].transmissibility > b.points[peak].transmissibility)
+                peak = i;
+        const HbPoint& p = b.points[peak];
+        const auto [T, Z] = integrateBase(m, st, p.frequencyHz, hbState(p, 0), 20);
+        QVERIFY2(std::abs(T / p.transmissibility - 1) < 1e-3,
+                 qPrintable(QString("%1 Hz: time %2, HB %3").arg(p.frequencyHz).arg(T).arg(p.transmissibility)));
+        QVERIFY(p.stable);
+        Q_UNUSED(Z);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestHarmonicBalanceStability)
+#include "test_harmonic_balance_stability.moc"
