@@ -66,10 +66,16 @@ public:
             m_d.noalias() = m_lu.solve(m_rhs);
             if (!m_d.allFinite())
                 return false;
+            m_jacAt = y;
             y += m_d;
             const double size = std::max(1.0, y.head(m_N).lpNorm<Eigen::Infinity>());
             const double step = m_d.lpNorm<Eigen::Infinity>();
-            if (step < kNewtonTol * size || (step < kNewtonFloor * size && step > 0.25 * last))
+            // Quadratic convergence: e_{k+1} ≈ C e_k², C ≈ d_k / d_{k−1}², so the error left
+            // after this step is about d_k³ / d_{k−1}²: accepted below kNewtonTol / 100.
+            const bool quadratic = its > 1 && step < 0.1 * last &&
+                                   step * step * step < 0.01 * kNewtonTol * size * last * last;
+            if (step < kNewtonTol * size || quadratic ||
+                (step < kNewtonFloor * size && step > 0.25 * last))
                 return !tn || tangentFromLu(t, *tn);
             last = step;
         }
@@ -92,7 +98,18 @@ public:
         m_aug.topRows(m_N) = m_J;
         m_aug.row(m_N) = prev.transpose();
         m_lu.compute(m_aug);
+        m_jacAt = y;
         return tangentFromLu(prev, t);
+    }
+
+    /// det(∂R/∂x) of the last tangent, when it was evaluated within 1e-6 of y (as HbSystem::hill
+    /// requires), else null.
+    const detail::LogDet* jacobianDet(const Vec& y) const {
+        if (m_detAt.size() != y.size() ||
+            (y - m_detAt).lpNorm<Eigen::Infinity>() >
+                1e-6 * std::max(1.0, y.head(m_N).lpNorm<Eigen::Infinity>()))
+            return nullptr;
+        return &m_det;
     }
 
 private:
@@ -104,6 +121,11 @@ private:
         const double n = t.norm();
         if (!(n > 0) || !t.allFinite())
             return false;
+        // Cramer: t_N = det(∂R/∂x) / det([J; prevᵀ]), so the Hill determinant comes free.
+        m_det = detail::logDet(m_lu);
+        m_det.sign *= t[m_N] < 0 ? -1 : 1;
+        m_det.logAbs += std::log(std::abs(t[m_N]));
+        m_detAt = m_jacAt;
         t /= n;
         if (t.dot(prev) < 0)
             t = -t;
@@ -116,6 +138,8 @@ private:
     Mat m_J, m_aug;
     Vec m_rhs, m_d;
     Eigen::PartialPivLU<Mat> m_lu;
+    Vec m_jacAt, m_detAt; ///< where m_J was evaluated; where m_det was
+    detail::LogDet m_det;
 };
 
 struct FoldSeed {
@@ -183,7 +207,7 @@ HbBranch traceHarmonicBalance(const Model& model, const StaticResult& statics,
         for (int i = 0; i < N; ++i)
             p.coefficients[static_cast<std::size_t>(i)] = L * y[i];
         sys.outputs(y, p.transmissibility, p.responseAmplitude);
-        p.multipliers = sys.hill(y);
+        p.multipliers = sys.hill(y, tr.jacobianDet(y));
         p.stable = std::abs(p.multipliers[0]) <= 1 + kStableTol &&
                    std::abs(p.multipliers[1]) <= 1 + kStableTol;
         p.arcLength = arc;
@@ -222,6 +246,7 @@ HbBranch traceHarmonicBalance(const Model& model, const StaticResult& statics,
     std::vector<FoldSeed> folds;
     double ds = kDsStart;
     double progressed = 0;
+    Vec curvature; // d²y/ds² estimated from the last step, empty before one
 
     // Regula falsi (Illinois) on s ∈ (0, s1) for the zero of the tangent's μ component.
     auto refineFold = [&](const Vec& y0, const Vec& t0, double s1, const Vec& y1,
@@ -282,7 +307,11 @@ HbBranch traceHarmonicBalance(const Model& model, const StaticResult& statics,
                          " steps (last at " + hz(out.points.back().frequencyHz) + ")";
             break;
         }
+        // Second-order predictor: the branch's curvature from the last two tangents (the
+        // corrector then starts ~ds³ away instead of ~ds², usually one Newton step less).
         Vec yn = y + ds * t, tn;
+        if (curvature.size() == y.size())
+            yn += (0.5 * ds * ds) * curvature;
         int its = 0;
         bool ok = tr.correct(yn, t, y, ds, its, &tn) && t.dot(tn) > std::cos(kMaxTurn);
         if (ok && !sys.inside(yn, where)) {
@@ -321,6 +350,11 @@ HbBranch traceHarmonicBalance(const Model& model, const StaticResult& statics,
             folds.push_back(std::move(f));
         }
         arc += (yn - y).norm();
+        const double step = t.dot(yn - y);
+        if (step > 0 && !finished)
+            curvature = (tn - t) / step;
+        else
+            curvature.resize(0);
         y = yn;
         t = tn;
         out.points.push_back(makePoint(y, arc));
@@ -481,8 +515,27 @@ FrfResult harmonicBalanceFrf(const Model& model, const StaticResult& statics,
                     if (f.frequencyHz > path[j - 1].f && f.frequencyHz < path[j].f)
                         onset = f.frequencyHz;
             } else {
-                const double u = std::log(path[j - 1].T) / (std::log(path[j - 1].T) - std::log(path[j].T));
-                onset = std::exp(std::log(path[j - 1].f) + u * (std::log(path[j].f) - std::log(path[j - 1].f)));
+                // log T against log f through a third point of the same continuous stretch
+                // (quadratic: the error of a chord across a branch step was ~1e-3), the root
+                // between the two points by bisection.
+                std::size_t k = j + 1;
+                if (k >= path.size() || path[k].afterJump || !(path[k].f > path[j].f))
+                    k = j >= 2 && !path[j - 1].afterJump && path[j - 2].f < path[j - 1].f ? j - 2 : j;
+                const double x0 = std::log(path[j - 1].f), x1 = std::log(path[j].f), x2 = std::log(path[k].f);
+                const double y0 = std::log(path[j - 1].T), y1 = std::log(path[j].T), y2 = std::log(path[k].T);
+                auto logT = [&](double x) {
+                    if (k == j) // no third point: the chord
+                        return y0 + (y1 - y0) * (x - x0) / (x1 - x0);
+                    return y0 * (x - x1) * (x - x2) / ((x0 - x1) * (x0 - x2)) +
+                           y1 * (x - x0) * (x - x2) / ((x1 - x0) * (x1 - x2)) +
+                           y2 * (x - x0) * (x - x1) / ((x2 - x0) * (x2 - x1));
+                };
+                double lo = x0, hi = x1;
+                for (int it = 0; it < 60; ++it) {
+                    const double mid = 0.5 * (lo + hi);
+                    (logT(mid) >= 0 ? lo : hi) = mid;
+                }
+                onset = std::exp(0.5 * (lo + hi));
             }
             s.isolationOnsetHz = std::max(onset, pf);
             break;

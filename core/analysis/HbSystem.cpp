@@ -19,25 +19,20 @@ constexpr double kPi = std::numbers::pi;
 /// then Σ log(1 + a/h² + κ²/h⁴) ≈ a/h² + (κ² − a²/2)/h⁴, a = g² − 2κ, summed in closed form.
 double tailProduct(double kappa, double g, double first) {
     const int n = static_cast<int>(std::min(20000.0, 32 + 10 * std::ceil(std::sqrt(std::abs(kappa)))));
-    double logT = 0, h = first;
+    // Factors multiplied in groups of 8 (each within [g²/h², max(1, κ²/h⁴)]) between logs.
+    double logT = 0, group = 1, h = first;
     for (int i = 0; i < n; ++i, h += 1) {
         const double u = 1 - kappa / (h * h);
-        logT += std::log(u * u + g * g / (h * h));
+        group *= u * u + g * g / (h * h);
+        if (i % 8 == 7) {
+            logT += std::log(group);
+            group = 1;
+        }
     }
+    logT += std::log(group);
     const double a = g * g - 2 * kappa, x = h - 0.5; // Σ_{j≥0} (h+j)^−p ≈ ∫_{h−½}^∞ x^−p dx
     logT += a / x + (kappa * kappa - 0.5 * a * a) / (3 * x * x * x);
     return std::exp(logT);
-}
-
-/// det of a factorized matrix as sign × exp(log|det|): no overflow for large H.
-double determinant(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu) {
-    double sign = lu.permutationP().determinant(), log = 0;
-    const Eigen::MatrixXd& U = lu.matrixLU();
-    for (Eigen::Index i = 0; i < U.rows(); ++i) {
-        sign = U(i, i) < 0 ? -sign : sign;
-        log += std::log(std::abs(U(i, i)));
-    }
-    return sign * std::exp(log);
 }
 
 /// Adds the linear operator D² + g D of one frequency m (rows ia = cos, ib = sin) and divides
@@ -51,6 +46,16 @@ void addLinearNormalized(Eigen::MatrixXd& J, int ia, int ib, double m, double g)
     J.row(ib) /= m * m;
 }
 } // namespace
+
+LogDet logDet(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu) {
+    LogDet d{static_cast<double>(lu.permutationP().determinant()), 0};
+    const Eigen::MatrixXd& U = lu.matrixLU();
+    for (Eigen::Index i = 0; i < U.rows(); ++i) {
+        d.sign = U(i, i) < 0 ? -d.sign : d.sign;
+        d.logAbs += std::log(std::abs(U(i, i)));
+    }
+    return d;
+}
 
 HbSystem::HbSystem(const Model& model, const StaticResult& statics, int harmonics, bool force,
                    double drive, double fRef, double logStep)
@@ -98,10 +103,12 @@ HbSystem::HbSystem(const Model& model, const StaticResult& statics, int harmonic
 double HbSystem::omega(double mu) const { return m_wRef * std::exp(m_h * mu); }
 double HbSystem::mu(double omega) const { return std::log(omega / m_wRef) / m_h; }
 
+long g_resCalls = 0, g_jacCalls = 0, g_samples = 0;
 bool HbSystem::sample(const Eigen::VectorXd& y) const {
     if (m_sampled && y.size() == m_lastY.size() && y == m_lastY)
         return m_sampleOk;
     m_lastY = y;
+    ++g_samples;
     m_sampled = true;
     m_sampleOk = false;
     m_z.noalias() = m_E * y.head(m_N);
@@ -154,6 +161,7 @@ void HbSystem::galerkin(Eigen::Ref<Eigen::MatrixXd> G, double scale, bool antipe
 }
 
 bool HbSystem::residual(const Eigen::VectorXd& y, Eigen::VectorXd& r, Eigen::MatrixXd* jac) const {
+    ++g_resCalls; if (jac) ++g_jacCalls;
     if (!sample(y))
         return false;
     const auto x = y.head(m_N);
@@ -292,29 +300,39 @@ std::array<std::complex<double>, 2> HbSystem::floquet(const Eigen::VectorXd& y) 
     return {0.5 * tr + disc, 0.5 * tr - disc};
 }
 
-std::array<std::complex<double>, 2> HbSystem::hill(const Eigen::VectorXd& y) const {
+std::array<std::complex<double>, 2> HbSystem::hill(const Eigen::VectorXd& y,
+                                                   const LogDet* jacobian) const {
     const bool near = m_sampled && m_sampleOk && y.size() == m_lastY.size() &&
                       (y - m_lastY).lpNorm<Eigen::Infinity>() <=
-                          1e-7 * std::max(1.0, y.head(m_N).lpNorm<Eigen::Infinity>());
+                          1e-6 * std::max(1.0, y.head(m_N).lpNorm<Eigen::Infinity>());
     if (!near && !sample(y))
         return {std::complex<double>(0), std::complex<double>(0)};
     const double w = omega(m_lastY[m_N]);
     const double g = m_c / (m_A * w), scale = 1 / (m_A * w * w);
     const double kBar = scale * m_Cn[0];
-    galerkin(m_Jp, scale, false);
-    for (int h = 1; h <= m_H; ++h)
-        addLinearNormalized(m_Jp, 2 * h - 1, 2 * h, h, g);
+    LogDet per;
+    if (near && jacobian) {
+        // ∂R/∂x = (ω/ω_ref)² × the τ-form operator; the normalization divides by ∏ h⁴.
+        per = *jacobian;
+        per.logAbs -= 2 * m_N * std::log(w / m_wRef) + 4 * std::lgamma(m_H + 1.0);
+    } else {
+        galerkin(m_Jp, scale, false);
+        for (int h = 1; h <= m_H; ++h)
+            addLinearNormalized(m_Jp, 2 * h - 1, 2 * h, h, g);
+        m_luP.compute(m_Jp);
+        per = logDet(m_luP);
+    }
     galerkin(m_Ja, scale, true);
     for (int h = 1; h <= m_H + 1; ++h)
         addLinearNormalized(m_Ja, 2 * h - 2, 2 * h - 1, h - 0.5, g);
-    m_luP.compute(m_Jp);
     m_luA.compute(m_Ja);
+    const LogDet anti = logDet(m_luA);
     // det(I − M0) = 4 e^{−πg} |sinh πλ|² = 4π² e^{−πg} κ̄ ∏_{h≥1} [(1 − κ̄/h²)² + g²/h²]
     // (λ a root of λ² + gλ + κ̄); the factors h ≤ H are the normalized det(L0_per), so the
     // ratio leaves the tail. Likewise det(I + M0) = 4 e^{−πg} |cosh πλ|², half-integer h.
     const double e = std::exp(-kPi * g);
-    const double P = determinant(m_luP) * 4 * kPi * kPi * e * tailProduct(kBar, g, m_H + 1);
-    const double Q = determinant(m_luA) * 4 * e * tailProduct(kBar, g, m_H + 1.5);
+    const double P = per.sign * std::exp(per.logAbs) * 4 * kPi * kPi * e * tailProduct(kBar, g, m_H + 1);
+    const double Q = anti.sign * std::exp(anti.logAbs) * 4 * e * tailProduct(kBar, g, m_H + 1.5);
     const double d = e * e;
     // tr M from either determinant; each is exact where it vanishes (a multiplier at ±1), so
     // each estimate is weighted by the other determinant's size.

@@ -25,6 +25,14 @@
 
 namespace isolab::detail {
 
+/// det(∂R/∂x) as sign × exp(logAbs) (any H without overflow).
+struct LogDet {
+    double sign = 0, logAbs = 0;
+};
+
+/// det of a factorized matrix.
+LogDet logDet(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu);
+
 class HbSystem {
 public:
     HbSystem(const Model& model, const StaticResult& statics, int harmonics, bool force,
@@ -67,9 +75,13 @@ public:
     /// L_per in the basis {1, cos hτ, sin hτ}_{h≤H} is the HB Jacobian itself, so a multiplier
     /// crosses +1 exactly at the branch's folds; L_anti, in {cos, sin}((h−½)τ)_{h≤H+1}, has a
     /// multiplier through −1 (period doubling) exactly where it is singular.
-    /// When y lies within 1e-7 (scaled) of the last orbit sampled by residual(), that orbit's
+    /// When y lies within 1e-6 (scaled) of the last orbit sampled by residual(), that orbit's
     /// samples are used (a converged Newton point differs from its last iterate by less).
-    std::array<std::complex<double>, 2> hill(const Eigen::VectorXd& y) const;
+    /// `jacobian`: det(∂R/∂x) at the orbit residual() last sampled, if the caller has it (the
+    /// continuation gets it from its last factorization by Cramer's rule): it then replaces
+    /// one of the two factorizations.
+    std::array<std::complex<double>, 2> hill(const Eigen::VectorXd& y,
+                                             const LogDet* jacobian = nullptr) const;
 
     const WellBounds& bounds() const { return m_bounds; }
 
