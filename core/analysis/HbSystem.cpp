@@ -322,23 +322,26 @@ std::array<std::complex<double>, 2> HbSystem::hill(const Eigen::VectorXd& y,
         m_luP.compute(m_Jp);
         per = logDet(m_luP);
     }
-    galerkin(m_Ja, scale, true);
-    for (int h = 1; h <= m_H + 1; ++h)
-        addLinearNormalized(m_Ja, 2 * h - 2, 2 * h - 1, h - 0.5, g);
-    m_luA.compute(m_Ja);
-    const LogDet anti = logDet(m_luA);
     // det(I − M0) = 4 e^{−πg} |sinh πλ|² = 4π² e^{−πg} κ̄ ∏_{h≥1} [(1 − κ̄/h²)² + g²/h²]
     // (λ a root of λ² + gλ + κ̄); the factors h ≤ H are the normalized det(L0_per), so the
     // ratio leaves the tail. Likewise det(I + M0) = 4 e^{−πg} |cosh πλ|², half-integer h.
-    const double e = std::exp(-kPi * g);
+    const double e = std::exp(-kPi * g), d = e * e;
     const double P = per.sign * std::exp(per.logAbs) * 4 * kPi * kPi * e * tailProduct(kBar, g, m_H + 1);
-    const double Q = anti.sign * std::exp(anti.logAbs) * 4 * e * tailProduct(kBar, g, m_H + 1.5);
-    const double d = e * e;
-    // tr M from either determinant; each is exact where it vanishes (a multiplier at ±1), so
-    // each estimate is weighted by the other determinant's size.
-    const double trP = 1 + d - P, trQ = Q - 1 - d;
-    const double wP = std::abs(Q), wQ = std::abs(P);
-    const double tr = wP + wQ > 0 ? (wP * trP + wQ * trQ) / (wP + wQ) : trP;
+    const double trP = 1 + d - P;
+    double tr = trP;
+    // Complex multipliers have |μ| = √d whatever tr is: only (nearly) real ones need the
+    // antiperiodic determinant too. Each estimate of tr is exact where its determinant
+    // vanishes (a multiplier at +1 or −1), so each is weighted by the other's size.
+    if (trP * trP > 3.2 * d) {
+        galerkin(m_Ja, scale, true);
+        for (int h = 1; h <= m_H + 1; ++h)
+            addLinearNormalized(m_Ja, 2 * h - 2, 2 * h - 1, h - 0.5, g);
+        m_luA.compute(m_Ja);
+        const LogDet anti = logDet(m_luA);
+        const double Q = anti.sign * std::exp(anti.logAbs) * 4 * e * tailProduct(kBar, g, m_H + 1.5);
+        const double trQ = Q - 1 - d, wP = std::abs(Q), wQ = std::abs(P);
+        tr = wP + wQ > 0 ? (wP * trP + wQ * trQ) / (wP + wQ) : trP;
+    }
     const std::complex<double> disc = std::sqrt(std::complex<double>(0.25 * tr * tr - d));
     return {0.5 * tr + disc, 0.5 * tr - disc};
 }

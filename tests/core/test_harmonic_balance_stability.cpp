@@ -5,6 +5,7 @@
 // the stepped sine on a grid fine enough to resolve a narrow hysteresis; the linear closed form.
 #include "analysis/Dynamics.hpp"
 #include "analysis/HarmonicBalance.hpp"
+#include "analysis/HbSystem.hpp"
 #include "model/Catalogue.hpp"
 
 #include <QtTest>
@@ -146,10 +147,17 @@ void checkHillAgainstFloquet(const Design& d, double tol) {
     int unstable = 0;
     for (std::size_t i = 0; i < b.points.size(); ++i) {
         const HbPoint& p = b.points[i];
-        const double f = largest(monodromy(m, st, p)), h = largest(p.multipliers);
+        const auto mono = monodromy(m, st, p);
+        const double f = largest(mono), h = largest(p.multipliers);
         worst = std::max(worst, std::abs(f - h));
         QVERIFY2(std::abs(f - h) < tol,
                  qPrintable(QString("%1 Hz: Hill %2, Floquet %3").arg(p.frequencyHz).arg(h).arg(f)));
+        // tr M and det M fix both multipliers (near a double multiplier |μ| is √ sensitive
+        // to tr, so tr is the sharper comparison).
+        const double trF = (mono[0] + mono[1]).real(), trH = (p.multipliers[0] + p.multipliers[1]).real();
+        QVERIFY2(std::abs(trF - trH) < 0.5 * tol * std::max(1.0, std::abs(trF)),
+                 qPrintable(QString("%1 Hz: tr Hill %2, Floquet %3").arg(p.frequencyHz).arg(trH).arg(trF)));
+        QVERIFY(std::abs(std::abs(mono[0] * mono[1]) / std::abs(p.multipliers[0] * p.multipliers[1]) - 1) < 1e-6);
         if (std::abs(f - 1) > tol)
             QVERIFY2(p.stable == (f < 1),
                      qPrintable(QString("%1 Hz: Floquet %2").arg(p.frequencyHz).arg(f)));
@@ -198,6 +206,53 @@ private slots:
     void hillAgreesWithFloquetAlongCarrellaQzs() { checkHillAgainstFloquet(carrellaExample(), 1e-3); }
 
     void hillAgreesWithFloquetAlongDuffing() { checkHillAgainstFloquet(nlvibDuffing(), 1e-3); }
+
+    void hillFindsPeriodDoublingLikeTheMonodromy() {
+        // A prescribed orbit z = a cos ωt in a quadratic-stiffness well (K = 1 + 2 k2 z, mass 1,
+        // c = 0.05): the variational equation is a damped Mathieu equation with a cos ωt
+        // modulation, whose first tongue (ω ≈ 2 √K̄) has real multipliers below −1. Not an HB
+        // solution: Hill's determinants need only K along the orbit.
+        Design d;
+        d.payload.mass = 1;
+        d.payload.orientation = Orientation::Horizontal;
+        ElementData p = defaultElement("polynomial");
+        p.numbers = {{"k1", 1.0}, {"k2", 0.5}, {"k3", 0}, {"k5", 0}};
+        d.original.push_back(p);
+        d.viscousDamping = 0.05;
+        d.range = {-1.5, 1.5};
+        d.excitation = {0.001, 0.1, 1, 10};
+        d.excitation.kind = ExcitationKind::Force;
+        d.excitation.force = 1;
+        const Model m = Model::build(d);
+        const StaticResult st = analyzeStatics(m);
+        const double a = 0.5;
+        int doubling = 0, complexPair = 0;
+        for (double w : {1.4, 1.8, 1.9, 2.0, 2.1, 2.2, 2.6}) {
+            const detail::HbSystem sys(m, st, 7, true, 1.0, 1 / (2 * kPi), 0.01);
+            Eigen::VectorXd y = Eigen::VectorXd::Zero(sys.unknowns() + 1);
+            y[1] = a / sys.length();
+            y[sys.unknowns()] = sys.mu(w);
+            const auto hill = sys.hill(y);
+            HbPoint pt;
+            pt.frequencyHz = w / (2 * kPi);
+            pt.coefficients.assign(static_cast<std::size_t>(sys.unknowns()), 0.0);
+            pt.coefficients[1] = a;
+            const auto mono = monodromy(m, st, pt);
+            for (int k = 0; k < 2; ++k) {
+                // Same multipliers (as a set: sorted by real part).
+                const auto h = std::minmax(hill[0], hill[1], [](auto x, auto z) { return x.real() < z.real(); });
+                const auto f = std::minmax(mono[0], mono[1], [](auto x, auto z) { return x.real() < z.real(); });
+                const std::complex<double> hk = k ? h.second : h.first, fk = k ? f.second : f.first;
+                QVERIFY2(std::abs(hk - fk) < 1e-3 * std::max(1.0, std::abs(fk)),
+                         qPrintable(QString("ω %1: Hill %2%3i, monodromy %4%5i").arg(w).arg(hk.real()).arg(hk.imag()).arg(fk.real()).arg(fk.imag())));
+            }
+            const bool pd = mono[0].imag() == 0 && std::min(mono[0].real(), mono[1].real()) < -1;
+            doubling += pd ? 1 : 0;
+            complexPair += mono[0].imag() != 0 ? 1 : 0;
+        }
+        QVERIFY(doubling >= 2);
+        QVERIFY(complexPair >= 2);
+    }
 
     void seriesNegativeStiffnessIsBistableBetweenTheFolds() {
         // The HB folds (0.4563 and 0.4661 Hz) lie between two points of the default grid
