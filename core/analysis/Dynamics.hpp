@@ -25,6 +25,10 @@ struct FrfOptions {
     double amplitude = 0;              ///< base amplitude Y; 0: the design's excitation.amplitude
     double force = 0;                  ///< force amplitude F0; 0: the design's excitation.force
     int harmonics = 7;                 ///< HB: harmonics above the mean
+    /// HB: multiplies the continuation's largest step (about one grid step). Above 1 the
+    /// branch has up to that many times fewer points, for interactive use (a drag); the folds
+    /// stay refined to 1e-6 and the stability is that of each point. Clamped to [0.1, 16].
+    double hbStepScale = 1;
     double steadyTol = 1e-6; ///< relative change of the fundamental between consecutive periods
     double odeRelTol = 1e-8;
     double odeAbsTol = 1e-12; ///< scaled by the amplitude

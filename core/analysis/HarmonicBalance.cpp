@@ -244,7 +244,8 @@ HbBranch traceHarmonicBalance(const Model& model, const StaticResult& statics,
     double arc = 0;
     out.points.push_back(makePoint(y, arc));
     std::vector<FoldSeed> folds;
-    double ds = kDsStart;
+    const double dsMax = kDsMax * std::clamp(options.hbStepScale, 0.1, 16.0);
+    double ds = std::min(kDsStart, dsMax);
     double progressed = 0;
     Vec curvature; // d²y/ds² estimated from the last step, empty before one
 
@@ -368,7 +369,7 @@ HbBranch traceHarmonicBalance(const Model& model, const StaticResult& statics,
         progressed = std::max(progressed, (y[N] - muMin) / (muMax - muMin));
         progress(std::clamp(progressed, 0.0, 1.0));
         if (its <= 3)
-            ds = std::min(ds * 1.5, kDsMax);
+            ds = std::min(ds * 1.5, dsMax);
         else if (its >= 6)
             ds *= 0.7;
     }

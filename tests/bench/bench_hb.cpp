@@ -25,12 +25,13 @@ Design qzs(double mass, double c, double kv, double ko, double L0, double span,
     return d;
 }
 
-void run(benchmark::State& state, const Design& d) {
+void run(benchmark::State& state, const Design& d, double stepScale = 1) {
     const Model m = Model::build(d);
     const StaticResult st = analyzeStatics(m);
     FrfOptions o;
     o.method = FrfMethod::HarmonicBalance;
     o.harmonics = 7;
+    o.hbStepScale = stepScale;
     std::size_t points = 0, folds = 0;
     for (auto _ : state) {
         const FrfResult r = harmonicBalanceFrf(m, st, o);
@@ -50,7 +51,16 @@ void BM_HbCarrellaQzs(benchmark::State& state) {
 void BM_HbDriverSeat(benchmark::State& state) {
     run(state, qzs(80, 60, 9128, 2000, 0.15, 0.0602, {-0.06, 0.06}, 0.002, 0.2, 20));
 }
+// The interactive setting (FrfOptions::hbStepScale = 4: about a quarter of the points).
+void BM_HbCarrellaQzsCoarse4(benchmark::State& state) {
+    run(state, qzs(20, 10, 10000, 4950, 0.1, 0.05, {-0.05, 0.05}, 0.001, 0.05, 20), 4);
+}
+void BM_HbDriverSeatCoarse4(benchmark::State& state) {
+    run(state, qzs(80, 60, 9128, 2000, 0.15, 0.0602, {-0.06, 0.06}, 0.002, 0.2, 20), 4);
+}
 BENCHMARK(BM_HbCarrellaQzs)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HbDriverSeat)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HbCarrellaQzsCoarse4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HbDriverSeatCoarse4)->Unit(benchmark::kMillisecond);
 
 } // namespace

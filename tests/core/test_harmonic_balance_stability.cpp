@@ -254,6 +254,31 @@ private slots:
         QVERIFY(complexPair >= 2);
     }
 
+    void coarseStepKeepsTheFoldsAndTheirStability() {
+        // FrfOptions::hbStepScale (interactive use): fewer points, the same refined folds.
+        const Model m = Model::build(carrellaExample());
+        const StaticResult st = analyzeStatics(m);
+        FrfOptions o;
+        o.method = FrfMethod::HarmonicBalance;
+        const FrfResult fine = computeFrf(m, st, o);
+        o.hbStepScale = 4;
+        const FrfResult coarse = computeFrf(m, st, o);
+        QCOMPARE(coarse.status, Status::Ok);
+        QVERIFY2(coarse.up.frequencyHz.size() * 2 < fine.up.frequencyHz.size(),
+                 qPrintable(QString("%1 vs %2 points").arg(coarse.up.frequencyHz.size()).arg(fine.up.frequencyHz.size())));
+        QCOMPARE(coarse.folds.size(), fine.folds.size());
+        for (std::size_t i = 0; i < fine.folds.size(); ++i) {
+            QVERIFY(std::abs(coarse.folds[i].frequencyHz / fine.folds[i].frequencyHz - 1) < 1e-6);
+            QCOMPARE(coarse.folds[i].jumpDown, fine.folds[i].jumpDown);
+        }
+        QVERIFY(std::abs(*coarse.summary.jumpDownHz / *fine.summary.jumpDownHz - 1) < 1e-6);
+        QVERIFY(std::abs(*coarse.summary.jumpUpHz / *fine.summary.jumpUpHz - 1) < 1e-6);
+        for (std::size_t i = 0; i < coarse.up.frequencyHz.size(); ++i) {
+            const bool middle = i > coarse.folds[0].before && i <= coarse.folds[1].before;
+            QVERIFY(coarse.up.stable[i] == !middle);
+        }
+    }
+
     void seriesNegativeStiffnessIsBistableBetweenTheFolds() {
         // The HB folds (0.4563 and 0.4661 Hz) lie between two points of the default grid
         // (0.4557, 0.4680 Hz), so the stepped sine on that grid sees the same T up and down
