@@ -1,12 +1,14 @@
 // Harmonic balance with pseudo-arc-length continuation (SPEC §1.4).
 //
 // The branch starts from the linear solution at f_min (corrected by Newton) and is followed in
-// the scaled space (x, μ) of HbSystem: tangent predictor, Newton corrector on the hyperplane
-// normal to the tangent, step grown after easy corrections and halved after failures or sharp
-// turns. One unit of μ is one step of the design's log frequency grid and one unit of x is the
-// excitation's length scale, so the maximum step keeps the points about as dense as the grid.
+// the scaled space (x, μ) of HbSystem: tangent predictor plus the last step's curvature, Newton
+// corrector on the hyperplane normal to the tangent, step grown after easy corrections and
+// halved after failures or sharp turns. One unit of μ is one step of the design's log frequency
+// grid and one unit of x is the excitation's length scale, so the maximum step keeps the points
+// about as dense as the grid (FrfOptions::hbStepScale multiplies it).
 // A fold is a sign change of the tangent's μ component; it is refined by regula falsi on the
-// arc length between the two points around it. Stability: Floquet multipliers of every point.
+// arc length between the two points around it. Stability: the Floquet multipliers of every
+// point by Hill's determinants (HbSystem::hill), the periodic one free from the tangent's LU.
 #include "analysis/HarmonicBalance.hpp"
 #include "analysis/HbSystem.hpp"
 

@@ -2,8 +2,6 @@
 // Floquet multipliers of a periodic orbit. See HbSystem.hpp for the equations.
 #include "analysis/HbSystem.hpp"
 
-#include <boost/numeric/odeint.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -252,52 +250,6 @@ double HbSystem::truncation(const Eigen::VectorXd& y) const {
     const double c1 = std::hypot(y[1], y[2]);
     const double cH = std::hypot(y[2 * m_H - 1], y[2 * m_H]);
     return c1 > 0 ? cH / c1 : 0.0;
-}
-
-double HbSystem::zAt(const Eigen::VectorXd& y, double tau) const {
-    double z = y[0];
-    for (int k = 1; k <= m_H; ++k)
-        z += y[2 * k - 1] * std::cos(k * tau) + y[2 * k] * std::sin(k * tau);
-    return m_L * z;
-}
-
-std::array<std::complex<double>, 2> HbSystem::floquet(const Eigen::VectorXd& y) const {
-    namespace odeint = boost::numeric::odeint;
-    using State = std::array<double, 4>; // two columns (ξ, ξ_τ) of the fundamental matrix
-    const double w = omega(y[m_N]);
-    // In τ = ωt: A ω² ξ_ττ + c ω ξ_τ + K(τ) ξ = 0. RK4 steps of h see K at τ, τ+h/2, τ+h:
-    // K is tabulated on the half-step grid. Steps: enough that h·√(K_max/A)/ω ≤ 0.15 (then
-    // det M is within 1e-4 of Liouville's exp(−cT/A)).
-    double kMax = 0;
-    for (int j = 0; j < 64; ++j) {
-        const double q = std::clamp(m_qOp + zAt(y, kTwoPi * j / 64), m_bounds.lo, m_bounds.hi);
-        kMax = std::max(kMax, std::abs(m_model->eval(Group::Total, q).K));
-    }
-    const double rate = std::sqrt(kMax / m_A) / w;
-    const int M = std::clamp(static_cast<int>(std::ceil(kTwoPi * rate / 0.15)), 48, 8192);
-    std::vector<double> kTab(static_cast<std::size_t>(2 * M + 1));
-    for (int j = 0; j <= 2 * M; ++j) {
-        const double q =
-            std::clamp(m_qOp + zAt(y, kTwoPi * j / (2 * M)), m_bounds.lo, m_bounds.hi);
-        kTab[static_cast<std::size_t>(j)] = m_model->eval(Group::Total, q).K;
-    }
-    const double h = kTwoPi / M;
-    const double aw2 = m_A * w * w, cw = m_c * w;
-    auto sys = [&](const State& s, State& d, double tau) {
-        const auto j = static_cast<std::size_t>(std::clamp<long>(std::lround(tau / (0.5 * h)), 0, 2 * M));
-        const double K = kTab[j];
-        d[0] = s[1];
-        d[1] = -(cw * s[1] + K * s[0]) / aw2;
-        d[2] = s[3];
-        d[3] = -(cw * s[3] + K * s[2]) / aw2;
-    };
-    State s{1, 0, 0, 1};
-    odeint::runge_kutta4_classic<State> stepper;
-    for (int i = 0; i < M; ++i)
-        stepper.do_step(sys, s, i * h, h);
-    const double tr = s[0] + s[3], det = s[0] * s[3] - s[1] * s[2];
-    const std::complex<double> disc = std::sqrt(std::complex<double>(0.25 * tr * tr - det));
-    return {0.5 * tr + disc, 0.5 * tr - disc};
 }
 
 std::array<std::complex<double>, 2> HbSystem::hill(const Eigen::VectorXd& y,

@@ -59,12 +59,8 @@ public:
     /// |highest harmonic| / |fundamental| of z.
     double truncation(const Eigen::VectorXd& y) const;
 
-    /// Floquet multipliers: monodromy of A ξ'' + c ξ' + K(q_op + z(t)) ξ = 0 over one period,
-    /// integrated by Boost.Odeint (classical Runge–Kutta, fixed step fine enough for the
-    /// orbit's largest K). The independent check of `hill`, ~10× slower.
-    std::array<std::complex<double>, 2> floquet(const Eigen::VectorXd& y) const;
-
-    /// Floquet multipliers by Hill's infinite determinants, truncated like the HB equations.
+    /// Floquet multipliers by Hill's infinite determinants, truncated like the HB equations
+    /// (tests/core/test_harmonic_balance_stability.cpp checks them against a monodromy matrix).
     /// In τ = ωt the variational equation is ξ'' + g ξ' + κ(τ) ξ = 0, g = c/(Aω),
     /// κ = K/(Aω²). Its monodromy M has det M = e^{−2πg} (Liouville), so tr M gives both
     /// multipliers; tr M comes from
@@ -86,7 +82,6 @@ public:
     const WellBounds& bounds() const { return m_bounds; }
 
 private:
-    double zAt(const Eigen::VectorXd& y, double tau) const;
     /// Samples f and K on the orbit of y and K's Fourier sums; memoized on y.
     bool sample(const Eigen::VectorXd& y) const;
     /// scale × the Galerkin matrix of the sampled K: periodic basis (N × N) or antiperiodic
