@@ -351,6 +351,12 @@ private slots:
             ++compared;
         }
         QVERIFY(compared > 50);
+        // The resonance (ζ = 0.013, narrower than a grid step): a 4 mrad stroke is still nearly
+        // linear, so the summary peak is the closed form's (the stepped sine's grid shows 27.6).
+        const FrfResult lin = linearFrf(m, st, o);
+        QVERIFY2(std::abs(*r.summary.peakTransmissibility / *lin.summary.peakTransmissibility - 1) < 1e-3,
+                 qPrintable(QString("HB %1, linear %2").arg(*r.summary.peakTransmissibility).arg(*lin.summary.peakTransmissibility)));
+        QVERIFY(std::abs(*r.summary.peakFrequencyHz / *lin.summary.peakFrequencyHz - 1) < 1e-3);
         // At the peak (a stroke of ~4 mrad) a direct integration from the HB orbit stays on it.
         const HbBranch b = traceHb(m);
         std::size_t peak = 0;
