@@ -1,12 +1,14 @@
 // Harmonic balance with pseudo-arc-length continuation (SPEC §1.4).
 //
 // The branch starts from the linear solution at f_min (corrected by Newton) and is followed in
-// the scaled space (x, μ) of HbSystem: tangent predictor, Newton corrector on the hyperplane
-// normal to the tangent, step grown after easy corrections and halved after failures or sharp
-// turns. One unit of μ is one step of the design's log frequency grid and one unit of x is the
-// excitation's length scale, so the maximum step keeps the points about as dense as the grid.
+// the scaled space (x, μ) of HbSystem: tangent predictor plus the last step's curvature, Newton
+// corrector on the hyperplane normal to the tangent, step grown after easy corrections and
+// halved after failures or sharp turns. One unit of μ is one step of the design's log frequency
+// grid and one unit of x is the excitation's length scale, so the maximum step keeps the points
+// about as dense as the grid (FrfOptions::hbStepScale multiplies it).
 // A fold is a sign change of the tangent's μ component; it is refined by regula falsi on the
-// arc length between the two points around it. Stability: Floquet multipliers of every point.
+// arc length between the two points around it. Stability: the Floquet multipliers of every
+// point by Hill's determinants (HbSystem::hill), the periodic one free from the tangent's LU.
 #include "analysis/HarmonicBalance.hpp"
 #include "analysis/HbSystem.hpp"
 
@@ -26,6 +28,8 @@ using Clock = std::chrono::steady_clock;
 
 constexpr double kTwoPi = 2 * std::numbers::pi;
 constexpr int kMaxNewton = 12;
+constexpr double kNewtonTol = 1e-8;   // last Newton step, relative to max(1, |x|∞)
+constexpr double kNewtonFloor = 1e-6; // … or a step that no longer shrinks, below this
 constexpr double kDsMax = 1.0, kDsMin = 1e-7, kDsStart = 0.25;
 constexpr double kMaxTurn = 0.25; // rad between consecutive tangents
 constexpr int kMaxPoints = 20000;
@@ -39,34 +43,49 @@ std::string hz(double f) {
 
 class Tracer {
 public:
-    explicit Tracer(const detail::HbSystem& sys) : m_sys(sys), m_N(sys.unknowns()) {}
+    explicit Tracer(const detail::HbSystem& sys)
+        : m_sys(sys), m_N(sys.unknowns()), m_aug(m_N + 1, m_N + 1), m_rhs(m_N + 1),
+          m_d(m_N + 1) {}
 
-    /// Newton on R(y) = 0 with t·(y − y0) = s; `its` the iterations used.
-    bool correct(Vec& y, const Vec& t, const Vec& y0, double s, int& its) const {
-        Vec r;
-        Mat J, aug(m_N + 1, m_N + 1);
-        Vec rhs(m_N + 1);
+    /// Newton on R(y) = 0 with t·(y − y0) = s; `its` the iterations used. On success `tn`
+    /// (if given) is the unit tangent there, oriented like t, from the last factorization.
+    /// Converged when the step is below kNewtonTol: Newton converges quadratically, so the
+    /// point after that step is accurate to about its square, and the last Jacobian (one step
+    /// away) serves the tangent and the stability without another evaluation. Also converged
+    /// when the steps stop shrinking below kNewtonFloor: the rounding floor of f = F(q) − F(q_op)
+    /// where F holds large cancelling parts (LaCoste: spring and weight moments ≈ 5 N·m against
+    /// a residual scale of 2.5e-6 N·m leave steps of ~1e-10 whatever the iterate).
+    bool correct(Vec& y, const Vec& t, const Vec& y0, double s, int& its, Vec* tn = nullptr) {
+        double last = std::numeric_limits<double>::infinity();
         for (its = 1; its <= kMaxNewton; ++its) {
-            if (!m_sys.residual(y, r, &J))
+            if (!m_sys.residual(y, m_r, &m_J))
                 return false;
-            aug.topRows(m_N) = J;
-            aug.row(m_N) = t.transpose();
-            rhs.head(m_N) = -r;
-            rhs[m_N] = -(t.dot(y - y0) - s);
-            const Vec d = aug.partialPivLu().solve(rhs);
-            if (!d.allFinite())
+            m_aug.topRows(m_N) = m_J;
+            m_aug.row(m_N) = t.transpose();
+            m_lu.compute(m_aug);
+            m_rhs.head(m_N) = -m_r;
+            m_rhs[m_N] = -(t.dot(y - y0) - s);
+            m_d.noalias() = m_lu.solve(m_rhs);
+            if (!m_d.allFinite())
                 return false;
-            y += d;
+            m_jacAt = y;
+            y += m_d;
             const double size = std::max(1.0, y.head(m_N).lpNorm<Eigen::Infinity>());
-            if (d.lpNorm<Eigen::Infinity>() < 1e-11 * size)
-                return m_sys.residual(y, r, nullptr) &&
-                       r.lpNorm<Eigen::Infinity>() < 1e-8 * size;
+            const double step = m_d.lpNorm<Eigen::Infinity>();
+            // Quadratic convergence: e_{k+1} ≈ C e_k², C ≈ d_k / d_{k−1}², so the error left
+            // after this step is about d_k³ / d_{k−1}²: accepted below kNewtonTol / 100.
+            const bool quadratic = its > 1 && step < 0.1 * last &&
+                                   step * step * step < 0.01 * kNewtonTol * size * last * last;
+            if (step < kNewtonTol * size || quadratic ||
+                (step < kNewtonFloor * size && step > 0.25 * last))
+                return !tn || tangentFromLu(t, *tn);
+            last = step;
         }
         return false;
     }
 
     /// Newton at fixed μ = y[N].
-    bool correctAt(Vec& y, double mu) const {
+    bool correctAt(Vec& y, double mu) {
         Vec e = Vec::Zero(m_N + 1);
         e[m_N] = 1;
         y[m_N] = mu;
@@ -75,29 +94,54 @@ public:
     }
 
     /// Unit tangent of the branch at y, oriented like `prev`.
-    bool tangent(const Vec& y, const Vec& prev, Vec& t) const {
-        Vec r;
-        Mat J;
-        if (!m_sys.residual(y, r, &J))
+    bool tangent(const Vec& y, const Vec& prev, Vec& t) {
+        if (!m_sys.residual(y, m_r, &m_J))
             return false;
-        Mat aug(m_N + 1, m_N + 1);
-        aug.topRows(m_N) = J;
-        aug.row(m_N) = prev.transpose();
-        Vec rhs = Vec::Zero(m_N + 1);
-        rhs[m_N] = 1;
-        t = aug.partialPivLu().solve(rhs);
+        m_aug.topRows(m_N) = m_J;
+        m_aug.row(m_N) = prev.transpose();
+        m_lu.compute(m_aug);
+        m_jacAt = y;
+        return tangentFromLu(prev, t);
+    }
+
+    /// det(∂R/∂x) of the last tangent, when it was evaluated within 1e-6 of y (as HbSystem::hill
+    /// requires), else null.
+    const detail::LogDet* jacobianDet(const Vec& y) const {
+        if (m_detAt.size() != y.size() ||
+            (y - m_detAt).lpNorm<Eigen::Infinity>() >
+                1e-6 * std::max(1.0, y.head(m_N).lpNorm<Eigen::Infinity>()))
+            return nullptr;
+        return &m_det;
+    }
+
+private:
+    /// [J; prevᵀ] t = e_N with the current factorization, normalized and oriented.
+    bool tangentFromLu(const Vec& prev, Vec& t) {
+        m_rhs.setZero();
+        m_rhs[m_N] = 1;
+        t = m_lu.solve(m_rhs);
         const double n = t.norm();
         if (!(n > 0) || !t.allFinite())
             return false;
+        // Cramer: t_N = det(∂R/∂x) / det([J; prevᵀ]), so the Hill determinant comes free.
+        m_det = detail::logDet(m_lu);
+        m_det.sign *= t[m_N] < 0 ? -1 : 1;
+        m_det.logAbs += std::log(std::abs(t[m_N]));
+        m_detAt = m_jacAt;
         t /= n;
         if (t.dot(prev) < 0)
             t = -t;
         return true;
     }
 
-private:
     const detail::HbSystem& m_sys;
     int m_N;
+    Vec m_r;
+    Mat m_J, m_aug;
+    Vec m_rhs, m_d;
+    Eigen::PartialPivLU<Mat> m_lu;
+    Vec m_jacAt, m_detAt; ///< where m_J was evaluated; where m_det was
+    detail::LogDet m_det;
 };
 
 struct FoldSeed {
@@ -151,7 +195,7 @@ HbBranch traceHarmonicBalance(const Model& model, const StaticResult& statics,
     const double fRef = statics.operatingPoint->fnHz > 0 ? statics.operatingPoint->fnHz
                                                          : std::sqrt(fMin * fMax);
     const detail::HbSystem sys(model, statics, out.harmonics, force, drive, fRef, logStep);
-    const Tracer tr(sys);
+    Tracer tr(sys);
     const int N = sys.unknowns();
     const double L = sys.length();
     const double muMin = sys.mu(kTwoPi * fMin), muMax = sys.mu(kTwoPi * fMax);
@@ -165,7 +209,7 @@ HbBranch traceHarmonicBalance(const Model& model, const StaticResult& statics,
         for (int i = 0; i < N; ++i)
             p.coefficients[static_cast<std::size_t>(i)] = L * y[i];
         sys.outputs(y, p.transmissibility, p.responseAmplitude);
-        p.multipliers = sys.floquet(y);
+        p.multipliers = sys.hill(y, tr.jacobianDet(y));
         p.stable = std::abs(p.multipliers[0]) <= 1 + kStableTol &&
                    std::abs(p.multipliers[1]) <= 1 + kStableTol;
         p.arcLength = arc;
@@ -202,8 +246,10 @@ HbBranch traceHarmonicBalance(const Model& model, const StaticResult& statics,
     double arc = 0;
     out.points.push_back(makePoint(y, arc));
     std::vector<FoldSeed> folds;
-    double ds = kDsStart;
+    const double dsMax = kDsMax * std::clamp(options.hbStepScale, 0.1, 16.0);
+    double ds = std::min(kDsStart, dsMax);
     double progressed = 0;
+    Vec curvature; // d²y/ds² estimated from the last step, empty before one
 
     // Regula falsi (Illinois) on s ∈ (0, s1) for the zero of the tangent's μ component.
     auto refineFold = [&](const Vec& y0, const Vec& t0, double s1, const Vec& y1,
@@ -216,7 +262,7 @@ HbBranch traceHarmonicBalance(const Model& model, const StaticResult& statics,
             Vec ys = ya + (yb - ya) * ((s - a) / (b - a));
             Vec ts;
             int its = 0;
-            if (!tr.correct(ys, t0, y0, s, its) || !tr.tangent(ys, t0, ts))
+            if (!tr.correct(ys, t0, y0, s, its, &ts))
                 break;
             const double gs = ts[N];
             if ((gs > 0) == (gb > 0)) {
@@ -264,10 +310,13 @@ HbBranch traceHarmonicBalance(const Model& model, const StaticResult& statics,
                          " steps (last at " + hz(out.points.back().frequencyHz) + ")";
             break;
         }
+        // Second-order predictor: the branch's curvature from the last two tangents (the
+        // corrector then starts ~ds³ away instead of ~ds², usually one Newton step less).
         Vec yn = y + ds * t, tn;
+        if (curvature.size() == y.size())
+            yn += (0.5 * ds * ds) * curvature;
         int its = 0;
-        bool ok = tr.correct(yn, t, y, ds, its) && tr.tangent(yn, t, tn) &&
-                  t.dot(tn) > std::cos(kMaxTurn);
+        bool ok = tr.correct(yn, t, y, ds, its, &tn) && t.dot(tn) > std::cos(kMaxTurn);
         if (ok && !sys.inside(yn, where)) {
             if (ds > 1e-3) {
                 ds /= 2;
@@ -304,6 +353,11 @@ HbBranch traceHarmonicBalance(const Model& model, const StaticResult& statics,
             folds.push_back(std::move(f));
         }
         arc += (yn - y).norm();
+        const double step = t.dot(yn - y);
+        if (step > 0 && !finished)
+            curvature = (tn - t) / step;
+        else
+            curvature.resize(0);
         y = yn;
         t = tn;
         out.points.push_back(makePoint(y, arc));
@@ -317,7 +371,7 @@ HbBranch traceHarmonicBalance(const Model& model, const StaticResult& statics,
         progressed = std::max(progressed, (y[N] - muMin) / (muMax - muMin));
         progress(std::clamp(progressed, 0.0, 1.0));
         if (its <= 3)
-            ds = std::min(ds * 1.5, kDsMax);
+            ds = std::min(ds * 1.5, dsMax);
         else if (its >= 6)
             ds *= 0.7;
     }
@@ -464,8 +518,27 @@ FrfResult harmonicBalanceFrf(const Model& model, const StaticResult& statics,
                     if (f.frequencyHz > path[j - 1].f && f.frequencyHz < path[j].f)
                         onset = f.frequencyHz;
             } else {
-                const double u = std::log(path[j - 1].T) / (std::log(path[j - 1].T) - std::log(path[j].T));
-                onset = std::exp(std::log(path[j - 1].f) + u * (std::log(path[j].f) - std::log(path[j - 1].f)));
+                // log T against log f through a third point of the same continuous stretch
+                // (quadratic: the error of a chord across a branch step was ~1e-3), the root
+                // between the two points by bisection.
+                std::size_t k = j + 1;
+                if (k >= path.size() || path[k].afterJump || !(path[k].f > path[j].f))
+                    k = j >= 2 && !path[j - 1].afterJump && path[j - 2].f < path[j - 1].f ? j - 2 : j;
+                const double x0 = std::log(path[j - 1].f), x1 = std::log(path[j].f), x2 = std::log(path[k].f);
+                const double y0 = std::log(path[j - 1].T), y1 = std::log(path[j].T), y2 = std::log(path[k].T);
+                auto logT = [&](double x) {
+                    if (k == j) // no third point: the chord
+                        return y0 + (y1 - y0) * (x - x0) / (x1 - x0);
+                    return y0 * (x - x1) * (x - x2) / ((x0 - x1) * (x0 - x2)) +
+                           y1 * (x - x0) * (x - x2) / ((x1 - x0) * (x1 - x2)) +
+                           y2 * (x - x0) * (x - x1) / ((x2 - x0) * (x2 - x1));
+                };
+                double lo = x0, hi = x1;
+                for (int it = 0; it < 60; ++it) {
+                    const double mid = 0.5 * (lo + hi);
+                    (logT(mid) >= 0 ? lo : hi) = mid;
+                }
+                onset = std::exp(0.5 * (lo + hi));
             }
             s.isolationOnsetHz = std::max(onset, pf);
             break;

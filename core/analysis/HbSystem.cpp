@@ -2,8 +2,6 @@
 // Floquet multipliers of a periodic orbit. See HbSystem.hpp for the equations.
 #include "analysis/HbSystem.hpp"
 
-#include <boost/numeric/odeint.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -12,6 +10,49 @@ namespace isolab::detail {
 
 namespace {
 constexpr double kTwoPi = 2 * std::numbers::pi;
+constexpr double kPi = std::numbers::pi;
+
+/// ∏_{h = first, first+1, …} [(1 − κ/h²)² + g²/h²]: the constant-coefficient modes above the
+/// truncation (|p(ih)|²/h⁴ of p(λ) = λ² + gλ + κ). Explicit factors while κ/h² is not small,
+/// then Σ log(1 + a/h² + κ²/h⁴) ≈ a/h² + (κ² − a²/2)/h⁴, a = g² − 2κ, summed in closed form.
+double tailProduct(double kappa, double g, double first) {
+    const int n = static_cast<int>(std::min(20000.0, 32 + 10 * std::ceil(std::sqrt(std::abs(kappa)))));
+    // Factors multiplied in groups of 8 (each within [g²/h², max(1, κ²/h⁴)]) between logs.
+    double logT = 0, group = 1, h = first;
+    for (int i = 0; i < n; ++i, h += 1) {
+        const double u = 1 - kappa / (h * h);
+        group *= u * u + g * g / (h * h);
+        if (i % 8 == 7) {
+            logT += std::log(group);
+            group = 1;
+        }
+    }
+    logT += std::log(group);
+    const double a = g * g - 2 * kappa, x = h - 0.5; // Σ_{j≥0} (h+j)^−p ≈ ∫_{h−½}^∞ x^−p dx
+    logT += a / x + (kappa * kappa - 0.5 * a * a) / (3 * x * x * x);
+    return std::exp(logT);
+}
+
+/// Adds the linear operator D² + g D of one frequency m (rows ia = cos, ib = sin) and divides
+/// the two rows by m², so that det(L0) tends to a finite limit as the truncation grows.
+void addLinearNormalized(Eigen::MatrixXd& J, int ia, int ib, double m, double g) {
+    J(ia, ia) -= m * m;
+    J(ib, ib) -= m * m;
+    J(ia, ib) += g * m;
+    J(ib, ia) -= g * m;
+    J.row(ia) /= m * m;
+    J.row(ib) /= m * m;
+}
+} // namespace
+
+LogDet logDet(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu) {
+    LogDet d{static_cast<double>(lu.permutationP().determinant()), 0};
+    const Eigen::MatrixXd& U = lu.matrixLU();
+    for (Eigen::Index i = 0; i < U.rows(); ++i) {
+        d.sign = U(i, i) < 0 ? -d.sign : d.sign;
+        d.logAbs += std::log(std::abs(U(i, i)));
+    }
+    return d;
 }
 
 HbSystem::HbSystem(const Model& model, const StaticResult& statics, int harmonics, bool force,
@@ -30,8 +71,14 @@ HbSystem::HbSystem(const Model& model, const StaticResult& statics, int harmonic
     m_S = m_A * m_wRef * m_wRef * m_L;
     m_E.resize(m_Ns, m_N);
     m_Einv.resize(m_N, m_Ns);
+    m_cosT.resize(2 * m_H + 2, m_Ns);
+    m_sinT.resize(2 * m_H + 2, m_Ns);
     for (int j = 0; j < m_Ns; ++j) {
         const double tau = kTwoPi * j / m_Ns;
+        for (int n = 0; n <= 2 * m_H + 1; ++n) {
+            m_cosT(n, j) = std::cos(n * tau) / m_Ns;
+            m_sinT(n, j) = std::sin(n * tau) / m_Ns;
+        }
         m_E(j, 0) = 1;
         m_Einv(0, j) = 1.0 / m_Ns;
         for (int k = 1; k <= m_H; ++k) {
@@ -41,29 +88,87 @@ HbSystem::HbSystem(const Model& model, const StaticResult& statics, int harmonic
             m_Einv(2 * k, j) = 2.0 / m_Ns * std::sin(k * tau);
         }
     }
+    m_lastY.resize(m_N + 1);
+    m_z.resize(m_Ns);
+    m_f.resize(m_Ns);
+    m_k.resize(m_Ns);
+    m_Cn.resize(2 * m_H + 2);
+    m_Sn.resize(2 * m_H + 2);
+    m_Jp.resize(m_N, m_N);
+    m_Ja.resize(m_N + 1, m_N + 1);
 }
 
 double HbSystem::omega(double mu) const { return m_wRef * std::exp(m_h * mu); }
 double HbSystem::mu(double omega) const { return std::log(omega / m_wRef) / m_h; }
 
-bool HbSystem::residual(const Eigen::VectorXd& y, Eigen::VectorXd& r, Eigen::MatrixXd* jac) const {
-    const Eigen::VectorXd x = y.head(m_N);
-    const double w = omega(y[m_N]);
-    const Eigen::VectorXd z = m_L * (m_E * x);
-    Eigen::VectorXd f(m_Ns), k(m_Ns);
+long g_resCalls = 0, g_jacCalls = 0, g_samples = 0;
+bool HbSystem::sample(const Eigen::VectorXd& y) const {
+    if (m_sampled && y.size() == m_lastY.size() && y == m_lastY)
+        return m_sampleOk;
+    m_lastY = y;
+    ++g_samples;
+    m_sampled = true;
+    m_sampleOk = false;
+    m_z.noalias() = m_E * y.head(m_N);
     for (int j = 0; j < m_Ns; ++j) {
-        const double q = m_qOp + z[j];
+        const double q = m_qOp + m_L * m_z[j];
         const double qc = std::clamp(q, m_bounds.lo, m_bounds.hi);
         const PointValue p = m_model->eval(Group::Total, qc);
         // Outside the well (a Newton iterate may overshoot) the force continues linearly.
-        f[j] = p.F - m_fOp + p.K * (q - qc);
-        k[j] = p.K;
-        if (!std::isfinite(f[j]) || !std::isfinite(k[j]))
+        m_f[j] = p.F - m_fOp + p.K * (q - qc);
+        m_k[j] = p.K;
+        if (!std::isfinite(m_f[j]) || !std::isfinite(m_k[j]))
             return false;
     }
+    m_Cn.noalias() = m_cosT * m_k;
+    m_Sn.noalias() = m_sinT * m_k;
+    m_sampleOk = true;
+    return true;
+}
+
+void HbSystem::galerkin(Eigen::Ref<Eigen::MatrixXd> G, double scale, bool antiperiodic) const {
+    // (1/Ns) Σ K cos nτ = C_n, (1/Ns) Σ K sin nτ = S_n, C_−n = C_n, S_−n = −S_n.
+    auto C = [&](int n) { return scale * m_Cn[std::abs(n)]; };
+    auto S = [&](int n) { return n < 0 ? -scale * m_Sn[-n] : scale * m_Sn[n]; };
+    if (!antiperiodic) {
+        // Basis 1, cos hτ, sin hτ; analysis weights 1/Ns (mean) and 2/Ns.
+        G(0, 0) = C(0);
+        for (int l = 1; l <= m_H; ++l) {
+            G(0, 2 * l - 1) = C(l);
+            G(0, 2 * l) = S(l);
+            G(2 * l - 1, 0) = 2 * C(l);
+            G(2 * l, 0) = 2 * S(l);
+        }
+        for (int h = 1; h <= m_H; ++h)
+            for (int l = 1; l <= m_H; ++l) {
+                G(2 * h - 1, 2 * l - 1) = C(h - l) + C(h + l);
+                G(2 * h - 1, 2 * l) = S(l + h) + S(l - h);
+                G(2 * h, 2 * l - 1) = S(h + l) + S(h - l);
+                G(2 * h, 2 * l) = C(h - l) - C(h + l);
+            }
+        return;
+    }
+    // Basis cos, sin((h−½)τ), h = 1 … H+1: the sum of two frequencies is h + l − 1.
+    for (int h = 1; h <= m_H + 1; ++h)
+        for (int l = 1; l <= m_H + 1; ++l) {
+            G(2 * h - 2, 2 * l - 2) = C(h - l) + C(h + l - 1);
+            G(2 * h - 2, 2 * l - 1) = S(h + l - 1) + S(l - h);
+            G(2 * h - 1, 2 * l - 2) = S(h + l - 1) + S(h - l);
+            G(2 * h - 1, 2 * l - 1) = C(h - l) - C(h + l - 1);
+        }
+}
+
+bool HbSystem::residual(const Eigen::VectorXd& y, Eigen::VectorXd& r, Eigen::MatrixXd* jac) const {
+    ++g_resCalls; if (jac) ++g_jacCalls;
+    if (!sample(y))
+        return false;
+    const auto x = y.head(m_N);
+    const double w = omega(y[m_N]);
     // Linear part, harmonic by harmonic: D² = −k², D maps (a, b) to (k b, −k a).
     const double wr = w / m_wRef, cr = m_c / (m_A * m_wRef);
-    r = m_Einv * f / m_S;
+    r.resize(m_N);
+    r.noalias() = m_Einv * m_f;
+    r /= m_S;
     for (int h = 1; h <= m_H; ++h) {
         const double a = x[2 * h - 1], b = x[2 * h];
         r[2 * h - 1] += -h * h * wr * wr * a + cr * wr * h * b;
@@ -76,7 +181,7 @@ bool HbSystem::residual(const Eigen::VectorXd& y, Eigen::VectorXd& r, Eigen::Mat
     if (jac) {
         Eigen::MatrixXd& J = *jac;
         J.resize(m_N, m_N + 1);
-        J.leftCols(m_N) = m_Einv * (k.asDiagonal() * m_E) * (m_L / m_S);
+        galerkin(J.leftCols(m_N), m_L / m_S, false);
         J.col(m_N).setZero();
         const double dwr = wr * m_h; // d(ω/ω_ref)/dμ
         for (int h = 1; h <= m_H; ++h) {
@@ -147,49 +252,49 @@ double HbSystem::truncation(const Eigen::VectorXd& y) const {
     return c1 > 0 ? cH / c1 : 0.0;
 }
 
-double HbSystem::zAt(const Eigen::VectorXd& y, double tau) const {
-    double z = y[0];
-    for (int k = 1; k <= m_H; ++k)
-        z += y[2 * k - 1] * std::cos(k * tau) + y[2 * k] * std::sin(k * tau);
-    return m_L * z;
-}
-
-std::array<std::complex<double>, 2> HbSystem::floquet(const Eigen::VectorXd& y) const {
-    namespace odeint = boost::numeric::odeint;
-    using State = std::array<double, 4>; // two columns (ξ, ξ_τ) of the fundamental matrix
-    const double w = omega(y[m_N]);
-    // In τ = ωt: A ω² ξ_ττ + c ω ξ_τ + K(τ) ξ = 0. RK4 steps of h see K at τ, τ+h/2, τ+h:
-    // K is tabulated on the half-step grid. Steps: enough that h·√(K_max/A)/ω ≤ 0.15 (then
-    // det M is within 1e-4 of Liouville's exp(−cT/A)).
-    double kMax = 0;
-    for (int j = 0; j < 64; ++j) {
-        const double q = std::clamp(m_qOp + zAt(y, kTwoPi * j / 64), m_bounds.lo, m_bounds.hi);
-        kMax = std::max(kMax, std::abs(m_model->eval(Group::Total, q).K));
+std::array<std::complex<double>, 2> HbSystem::hill(const Eigen::VectorXd& y,
+                                                   const LogDet* jacobian) const {
+    const bool near = m_sampled && m_sampleOk && y.size() == m_lastY.size() &&
+                      (y - m_lastY).lpNorm<Eigen::Infinity>() <=
+                          1e-6 * std::max(1.0, y.head(m_N).lpNorm<Eigen::Infinity>());
+    if (!near && !sample(y))
+        return {std::complex<double>(0), std::complex<double>(0)};
+    const double w = omega(m_lastY[m_N]);
+    const double g = m_c / (m_A * w), scale = 1 / (m_A * w * w);
+    const double kBar = scale * m_Cn[0];
+    LogDet per;
+    if (near && jacobian) {
+        // ∂R/∂x = (ω/ω_ref)² × the τ-form operator; the normalization divides by ∏ h⁴.
+        per = *jacobian;
+        per.logAbs -= 2 * m_N * std::log(w / m_wRef) + 4 * std::lgamma(m_H + 1.0);
+    } else {
+        galerkin(m_Jp, scale, false);
+        for (int h = 1; h <= m_H; ++h)
+            addLinearNormalized(m_Jp, 2 * h - 1, 2 * h, h, g);
+        m_luP.compute(m_Jp);
+        per = logDet(m_luP);
     }
-    const double rate = std::sqrt(kMax / m_A) / w;
-    const int M = std::clamp(static_cast<int>(std::ceil(kTwoPi * rate / 0.15)), 48, 8192);
-    std::vector<double> kTab(static_cast<std::size_t>(2 * M + 1));
-    for (int j = 0; j <= 2 * M; ++j) {
-        const double q =
-            std::clamp(m_qOp + zAt(y, kTwoPi * j / (2 * M)), m_bounds.lo, m_bounds.hi);
-        kTab[static_cast<std::size_t>(j)] = m_model->eval(Group::Total, q).K;
+    // det(I − M0) = 4 e^{−πg} |sinh πλ|² = 4π² e^{−πg} κ̄ ∏_{h≥1} [(1 − κ̄/h²)² + g²/h²]
+    // (λ a root of λ² + gλ + κ̄); the factors h ≤ H are the normalized det(L0_per), so the
+    // ratio leaves the tail. Likewise det(I + M0) = 4 e^{−πg} |cosh πλ|², half-integer h.
+    const double e = std::exp(-kPi * g), d = e * e;
+    const double P = per.sign * std::exp(per.logAbs) * 4 * kPi * kPi * e * tailProduct(kBar, g, m_H + 1);
+    const double trP = 1 + d - P;
+    double tr = trP;
+    // Complex multipliers have |μ| = √d whatever tr is: only (nearly) real ones need the
+    // antiperiodic determinant too. Each estimate of tr is exact where its determinant
+    // vanishes (a multiplier at +1 or −1), so each is weighted by the other's size.
+    if (trP * trP > 3.2 * d) {
+        galerkin(m_Ja, scale, true);
+        for (int h = 1; h <= m_H + 1; ++h)
+            addLinearNormalized(m_Ja, 2 * h - 2, 2 * h - 1, h - 0.5, g);
+        m_luA.compute(m_Ja);
+        const LogDet anti = logDet(m_luA);
+        const double Q = anti.sign * std::exp(anti.logAbs) * 4 * e * tailProduct(kBar, g, m_H + 1.5);
+        const double trQ = Q - 1 - d, wP = std::abs(Q), wQ = std::abs(P);
+        tr = wP + wQ > 0 ? (wP * trP + wQ * trQ) / (wP + wQ) : trP;
     }
-    const double h = kTwoPi / M;
-    const double aw2 = m_A * w * w, cw = m_c * w;
-    auto sys = [&](const State& s, State& d, double tau) {
-        const auto j = static_cast<std::size_t>(std::clamp<long>(std::lround(tau / (0.5 * h)), 0, 2 * M));
-        const double K = kTab[j];
-        d[0] = s[1];
-        d[1] = -(cw * s[1] + K * s[0]) / aw2;
-        d[2] = s[3];
-        d[3] = -(cw * s[3] + K * s[2]) / aw2;
-    };
-    State s{1, 0, 0, 1};
-    odeint::runge_kutta4_classic<State> stepper;
-    for (int i = 0; i < M; ++i)
-        stepper.do_step(sys, s, i * h, h);
-    const double tr = s[0] + s[3], det = s[0] * s[3] - s[1] * s[2];
-    const std::complex<double> disc = std::sqrt(std::complex<double>(0.25 * tr * tr - det));
+    const std::complex<double> disc = std::sqrt(std::complex<double>(0.25 * tr * tr - d));
     return {0.5 * tr + disc, 0.5 * tr - disc};
 }
 
