@@ -1,0 +1,144 @@
+#include "numerics/Chebyshev.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace isolab {
+namespace {
+
+/// Σ c_k T_k(t) by Clenshaw's recurrence.
+double clenshaw(const std::vector<double>& c, double t) {
+    double b1 = 0, b2 = 0;
+    for (std::size_t k = c.size() - 1; k >= 1; --k) {
+        const double b0 = c[k] + 2 * t * b1 - b2;
+        b2 = b1;
+        b1 = b0;
+    }
+    return c[0] + t * b1 - b2;
+}
+
+} // namespace
+
+PiecewiseChebyshev::PiecewiseChebyshev(std::function<double(double)> f, double lo, double hi,
+                                       const Options& opt,
+                                       const std::function<double(double)>& noise)
+    : m_f(std::move(f)), m_noise(noise), m_opt(opt) {
+    m_opt.degree = std::max(m_opt.degree, 2);
+    m_minWidth = (hi - lo) * m_opt.minWidthRatio;
+    m_breaks.push_back(lo);
+    fit(lo, hi, 0);
+    // The fit keeps no reference to f beyond construction: callers evaluate exact pieces.
+    m_f = {};
+    m_noise = {};
+}
+
+std::size_t PiecewiseChebyshev::exactPieces() const {
+    return static_cast<std::size_t>(
+        std::count_if(m_pieces.begin(), m_pieces.end(), [](const Piece& p) { return p.exact; }));
+}
+
+void PiecewiseChebyshev::fit(double a, double b, int depth) {
+    const int n = m_opt.degree + 1; // nodes
+    const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
+    Piece p;
+    p.a = a;
+    p.b = b;
+    std::vector<double> fx(static_cast<std::size_t>(n));
+    bool finite = true;
+    double scale = 0;
+    for (int j = 0; j < n; ++j) {
+        const double t = std::cos(std::numbers::pi * (j + 0.5) / n);
+        const double v = m_f(mid + half * t);
+        finite = finite && std::isfinite(v);
+        fx[static_cast<std::size_t>(j)] = v;
+        scale = std::max(scale, std::abs(v));
+        if (m_noise)
+            scale = std::max(scale, std::abs(m_noise(mid + half * t)));
+    }
+    bool ok = finite;
+    if (ok) {
+        p.c.assign(static_cast<std::size_t>(n), 0.0);
+        for (int k = 0; k < n; ++k) {
+            double s = 0;
+            for (int j = 0; j < n; ++j)
+                s += fx[static_cast<std::size_t>(j)] * std::cos(std::numbers::pi * k * (j + 0.5) / n);
+            p.c[static_cast<std::size_t>(k)] = 2.0 / n * s;
+        }
+        p.c[0] *= 0.5;
+        // A converged expansion: its last two coefficients are already below the bound (the
+        // check points alone could agree by luck on an unresolved function).
+        const double tail = std::abs(p.c[static_cast<std::size_t>(n - 1)]) +
+                            std::abs(p.c[static_cast<std::size_t>(n - 2)]);
+        ok = tail <= m_opt.tol * scale;
+        // Check points between and beyond the nodes, ends included.
+        double worst = 0;
+        for (int j = 0; ok && j <= 2 * n; ++j) {
+            const double t = std::cos(std::numbers::pi * j / (2.0 * n));
+            const double v = m_f(mid + half * t);
+            if (!std::isfinite(v)) {
+                ok = false;
+                break;
+            }
+            double sc = std::max(scale, std::abs(v));
+            if (m_noise)
+                sc = std::max(sc, std::abs(m_noise(mid + half * t)));
+            const double err = std::abs(clenshaw(p.c, t) - v) / (sc > 0 ? sc : 1.0);
+            worst = std::max(worst, err);
+            ok = err <= m_opt.tol;
+        }
+        if (ok)
+            m_fitError = std::max(m_fitError, worst);
+    }
+    if (!ok && (b - a) > m_minWidth && depth < 60) {
+        fit(a, mid, depth + 1);
+        fit(mid, b, depth + 1);
+        return;
+    }
+    if (ok) {
+        // Derivative: d_{k−1} = d_{k+1} + 2k c_k (c_0, d_0 carry their ½ already).
+        std::vector<double> c = p.c;
+        c[0] *= 2;
+        std::vector<double> d(static_cast<std::size_t>(n + 1), 0.0);
+        for (int k = n - 1; k >= 1; --k)
+            d[static_cast<std::size_t>(k - 1)] =
+                d[static_cast<std::size_t>(k + 1)] + 2.0 * k * c[static_cast<std::size_t>(k)];
+        d[0] *= 0.5;
+        d.resize(static_cast<std::size_t>(std::max(n - 1, 1)));
+        for (double& v : d)
+            v /= half;
+        p.dc = std::move(d);
+    } else {
+        p.exact = true;
+        p.c.clear();
+    }
+    m_pieces.push_back(std::move(p));
+    m_breaks.push_back(b);
+}
+
+const PiecewiseChebyshev::Piece& PiecewiseChebyshev::piece(double x) const {
+    // Breaks are ascending; the piece whose [a, b] holds x (the last one beyond hi).
+    const auto it = std::upper_bound(m_breaks.begin() + 1, m_breaks.end() - 1, x);
+    return m_pieces[static_cast<std::size_t>(it - (m_breaks.begin() + 1))];
+}
+
+bool PiecewiseChebyshev::value(double x, double& f) const {
+    const Piece& p = piece(x);
+    if (p.exact)
+        return false;
+    const double t = std::clamp((2 * x - p.a - p.b) / (p.b - p.a), -1.0, 1.0);
+    f = clenshaw(p.c, t);
+    return true;
+}
+
+bool PiecewiseChebyshev::valueAndDerivative(double x, double& f, double& df) const {
+    const Piece& p = piece(x);
+    if (p.exact)
+        return false;
+    const double t = std::clamp((2 * x - p.a - p.b) / (p.b - p.a), -1.0, 1.0);
+    f = clenshaw(p.c, t);
+    df = clenshaw(p.dc, t);
+    return true;
+}
+
+} // namespace isolab
