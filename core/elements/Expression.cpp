@@ -67,6 +67,7 @@ public:
     double energy(double x) const override { return eval(x); }
     Jet2 energy(const Jet2& x) const override { return jetEnergy(x); }
     Jet6 energy(const Jet6& x) const override { return jetEnergy(x); }
+    bool analytic() const override { return false; } // derivatives by differences
 
 private:
     Compiled& compiled() const {

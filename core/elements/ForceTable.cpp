@@ -82,6 +82,7 @@ public:
     double energy(double x) const override { return energyT(x); }
     Jet2 energy(const Jet2& x) const override { return energyT(x); }
     Jet6 energy(const Jet6& x) const override { return energyT(x); }
+    bool analytic() const override { return false; } // C¹ at the points
 
     Domain domain() const override {
         // Widened by a hair so that a design range equal to the table's span builds (the

@@ -58,6 +58,8 @@ public:
         return {};
     }
 
+    bool analytic() const override { return m_a->analytic() && m_b->analytic(); }
+
 private:
     double forceA(double s) const { return m_a->energy(Jet2::variable(s - m_ca)).c[1]; }
     double stiffA(double s) const { return 2.0 * m_a->energy(Jet2::variable(s - m_ca)).c[2]; }

@@ -45,6 +45,10 @@ public:
     virtual Domain domain() const { return {}; }
     /// A reason when a massless internal node of the element is unstable at x (series chains).
     virtual std::optional<std::string> internalInstability(double /*x*/) const { return {}; }
+    /// Whether the force is analytic wherever the element is defined, to the last digit: then
+    /// a time integration may read it from a Chebyshev fit (analysis/ForceField.hpp). False for
+    /// a measured table (only C¹ at its points) and a formula (numerical derivatives).
+    virtual bool analytic() const { return true; }
 };
 
 /// CRTP helper: an element that writes `template <class S> S energyT(const S& x) const` once.

@@ -47,6 +47,31 @@ PointValue Model::eval(Group g, double q) const {
     return {j.c[0], j.c[1], 2.0 * j.c[2]};
 }
 
+double Model::force(Group g, double q, double* magnitude) const {
+    if (!magnitude)
+        return eval(g, q).F;
+    // The same terms as sum(), one by one.
+    double f = 0, mag = 0;
+    auto add = [&](double v) {
+        f += v;
+        mag += std::abs(v);
+    };
+    if (g != Group::Added && m_ctx.orientation == Orientation::Vertical) {
+        const double w = m_ctx.mass * m_ctx.gravity;
+        add(m_ctx.coordinate == Coordinate::Translation ? w : w * m_ctx.arm * std::cos(q));
+    }
+    auto elements = [&](const std::vector<Item>& list) {
+        for (const auto& it : list)
+            add(it.element->energy(Jet2::variable(q - it.center)).c[1]);
+    };
+    if (g != Group::Added)
+        elements(m_original);
+    if (g != Group::Original)
+        elements(m_added);
+    *magnitude = mag;
+    return f;
+}
+
 Jet6 Model::jet(Group g, double q) const { return sum(g, Jet6::variable(q)); }
 
 double Model::energy(Group g, double q) const { return sum(g, q); }
@@ -67,6 +92,14 @@ std::optional<std::string> Model::internalInstability(double q) const {
             if (auto r = it.element->internalInstability(q - it.center))
                 return it.path + ": " + *r;
     return {};
+}
+
+bool Model::analyticForce() const {
+    for (const auto* list : {&m_original, &m_added})
+        for (const auto& it : *list)
+            if (!it.element->analytic())
+                return false;
+    return true;
 }
 
 std::pair<double, double> Model::definedInterval() const {

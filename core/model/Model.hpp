@@ -34,6 +34,9 @@ public:
     const ElementContext& context() const { return m_ctx; }
 
     PointValue eval(Group g, double q) const;
+    /// The generalized force F = dU/dq alone; with `magnitude`, also the sum of the |forces|
+    /// of its terms (the weight and every element), the scale of F's rounding where they cancel.
+    double force(Group g, double q, double* magnitude = nullptr) const;
     Jet6 jet(Group g, double q) const;
     double energy(Group g, double q) const;
     /// Generalized inertia A(q): payload plus elements.
@@ -44,6 +47,8 @@ public:
     std::optional<std::string> internalInstability(double q) const;
     bool hasAdded() const { return !m_added.empty(); }
     bool hasOriginal() const { return !m_original.empty(); }
+    /// Whether every enabled element's force is analytic (Element::analytic).
+    bool analyticForce() const;
     /// Range of q where every element is defined (intersection of their domains).
     std::pair<double, double> definedInterval() const;
 
