@@ -30,6 +30,15 @@ struct FrfOptions {
     double odeAbsTol = 1e-12; ///< scaled by the amplitude
     int maxPeriods = 4000;    ///< per frequency, then the point is flagged "not converged"
     bool parallel = true;     ///< up and down sweeps on two threads
+    /// Time method: read an all-analytic force law from a piecewise Chebyshev fit built once
+    /// per sweep (checked error below 1e-12 of the force scale); false: the elements
+    /// themselves on every right-hand-side call (the reference path of the tests).
+    bool approximateForce = true;
+    /// Time method: start each frequency on the stable periodic orbit that the carried state
+    /// settles to, found by shooting (Newton on the period map), where that orbit is clear
+    /// (stable, near the carried state, not near a fold); the steady-state test then runs as
+    /// usual from there. False: every frequency integrates its whole transient.
+    bool shootingStart = true;
     /// Wall-clock guard for the whole computation; then Status::Timeout (never a hang).
     double maxWallSeconds = 120;
 };

@@ -12,6 +12,8 @@
 // response, and the light damping then takes hundreds of periods to remove it.
 #include "analysis/Dynamics.hpp"
 #include "analysis/DynamicsInternal.hpp"
+#include "analysis/ForceField.hpp"
+#include "analysis/Shooting.hpp"
 
 #include <boost/numeric/odeint.hpp>
 
@@ -25,6 +27,7 @@
 #include <limits>
 #include <mutex>
 #include <numbers>
+#include <optional>
 
 namespace isolab {
 namespace {
@@ -37,6 +40,9 @@ constexpr int kSamplesPerPeriod = 64; // trapezoid rule on a periodic signal: sp
 constexpr int kMinPeriods = 3;
 constexpr int kCalmPeriodsNeeded = 2; // a beating transient can look still for one period
 constexpr long kMaxStepsPerPeriod = 200000;
+/// A shooting start is taken when the orbit lies within this fraction of its size from the
+/// carried state.
+constexpr double kShotReach = 0.3;
 
 enum class Outcome { Converged, NotConverged, Escaped, Cancelled, Timeout, Failed };
 
@@ -53,11 +59,10 @@ struct PointResult {
 
 /// A z'' + c z' + F(q_op + z) − F(q_op) = P sin ωt, P = A Y ω² (base) or F0 (force).
 struct Forced {
-    const Model* model;
-    const detail::WellBounds* bounds;
+    const detail::ForceField* field;
     double qOp, fOp, A, c, P, w;
     void operator()(const State& s, State& d, double t) const {
-        const double f = detail::forceExtended(*model, *bounds, qOp + s[0]) - fOp;
+        const double f = field->force(qOp + s[0]) - fOp;
         d[0] = s[1];
         d[1] = (P * std::sin(w * t) - c * s[1] - f) / A;
     }
@@ -79,6 +84,7 @@ public:
     Integrator(const Model& model, const StaticResult& statics, const FrfOptions& options,
                const Progress& progress, Clock::time_point deadline)
         : m_model(&model), m_bounds(detail::wellBounds(model, statics)),
+          m_field(model, m_bounds, options.approximateForce),
           m_qOp(statics.operatingPoint->q), m_A(statics.operatingPoint->inertia),
           m_c(model.design().viscousDamping),
           m_force(model.design().excitation.kind == ExcitationKind::Force),
@@ -87,7 +93,7 @@ public:
                                               : model.design().excitation.amplitude),
           m_F0(options.force > 0 ? options.force : model.design().excitation.force),
           m_options(options), m_progress(progress), m_deadline(deadline) {
-        m_fOp = model.eval(Group::Total, m_qOp).F;
+        m_fOp = m_field.force(m_qOp); // f(0) = 0 exactly in the law the integrator reads
         // The length that scales tolerances: Y, or the static deflection F0/K of the force.
         m_L = m_force ? m_F0 / model.stiffnessScale() : m_Y;
         for (int j = 0; j < kSamplesPerPeriod; ++j) {
@@ -126,10 +132,16 @@ public:
         const double w = 2 * std::numbers::pi * f;
         State s{carried[0], carried[1] - m_Y * w}; // relative: z' = x' − Yω cos 0
         const double P = 1.0 / f;
-        const Forced sys{m_model, &m_bounds, m_qOp, m_fOp, m_A, m_c, drive(w), w};
+        const Forced sys{&m_field, m_qOp, m_fOp, m_A, m_c, drive(w), w};
         auto stepper = odeint::make_dense_output(m_options.odeAbsTol * m_L, m_options.odeRelTol,
                                                  odeint::runge_kutta_dopri5<State>());
         stepper.initialize(s, 0.0, P / 50);
+        const detail::ShootingProblem shooting{&m_field, m_qOp, m_fOp, m_A, m_c, drive(w), w,
+                                               m_options.odeAbsTol * m_L, m_options.odeRelTol};
+        // Shots at periods 0, 8, 24, 56, …: a rejected one (a jump under way, a fold near)
+        // costs a few periods, and the transient gets its chance to come closer to an orbit.
+        int nextShot = m_options.shootingStart ? 0 : std::numeric_limits<int>::max();
+        State periodStart = s; // relative state at the start of period k
         std::array<double, kSamplesPerPeriod> x{}, zs{};
         State tmp{};
         double prevAmp = -1;
@@ -138,6 +150,14 @@ public:
         const int maxPeriods = std::max(kMinPeriods + 1, m_options.maxPeriods);
         try {
             for (int k = 0; k < maxPeriods; ++k) {
+                if (k == nextShot) {
+                    nextShot = 2 * nextShot + 8;
+                    if (const auto orbit = steadyStart(shooting, periodStart, steps)) {
+                        stepper.initialize(*orbit, P * k, stepper.current_time_step());
+                        prevAmp = -1;
+                        calm = 0;
+                    }
+                }
                 long periodSteps = 0;
                 for (int j = 0; j <= kSamplesPerPeriod; ++j) {
                     const double tj = P * (k + static_cast<double>(j) / kSamplesPerPeriod);
@@ -165,14 +185,16 @@ public:
                     }
                     stepper.calc_state(tj, tmp);
                     if (j == kSamplesPerPeriod) // the period's end: where the next f starts
+                    {
                         carried = {tmp[0], tmp[1] + m_Y * w};
+                        periodStart = tmp;
+                    }
                     else {
                         const auto u = static_cast<std::size_t>(j);
                         zs[u] = tmp[0];
                         // Base: absolute displacement x = z + y. Force: the force to the
                         // ground F(q) − F(q_op) + c z'.
-                        x[u] = m_force ? detail::forceExtended(*m_model, m_bounds, m_qOp + tmp[0]) -
-                                             m_fOp + m_c * tmp[1]
+                        x[u] = m_force ? m_field.force(m_qOp + tmp[0]) - m_fOp + m_c * tmp[1]
                                        : tmp[0] + m_Y * m_sin[u];
                     }
                 }
@@ -220,8 +242,36 @@ public:
     const detail::WellBounds& bounds() const { return m_bounds; }
 
 private:
+    /// The periodic orbit through which the transient from `start` would settle, when that is
+    /// clear: Newton on the period map converged, the orbit is stable, it is not close to a
+    /// fold (where the basin of the orbit is thin and the carried state may lie outside it:
+    /// the stepped sine must jump there as it would without the shortcut), and it is near the
+    /// start compared with its size (far from it, another attractor may own the start).
+    std::optional<State> steadyStart(const detail::ShootingProblem& p, const State& start,
+                                     long& steps) const {
+        const detail::ShootingResult o = detail::shootPeriodicOrbit(p, start);
+        steps += o.steps;
+        if (!o.converged)
+            return std::nullopt;
+        const double rho0 = std::hypot(start[0], start[1] / p.w);
+        if (!(o.correction <= kShotReach * std::max(o.size, rho0)))
+            return std::nullopt;
+        for (const auto& mu : o.multipliers)
+            if (!(std::abs(mu) < 1))
+                return std::nullopt;
+        // Real multipliers μ1 ≥ μ2 > 0 with μ1 μ2 = exp(−cT/A): μ1 → 1 at a fold. ρ = 1 where
+        // the pair meets (a plain damped oscillation), ρ → 0 at the fold.
+        const auto& m1 = o.multipliers[0];
+        const double lnSqrtDet = -m_c * (2 * std::numbers::pi / p.w) / (2 * m_A);
+        if (m1.imag() == 0 && m1.real() > 0 && lnSqrtDet < 0 &&
+            std::log(std::max(m1.real(), std::abs(o.multipliers[1]))) / lnSqrtDet < 0.5)
+            return std::nullopt;
+        return State{o.state[0], o.state[1]};
+    }
+
     const Model* m_model;
     detail::WellBounds m_bounds;
+    detail::ForceField m_field; ///< after m_bounds: built from it
     double m_qOp, m_fOp = 0, m_A, m_c;
     bool m_force;
     double m_Y, m_F0, m_L = 1;
