@@ -18,6 +18,8 @@ function(isolab_add_tests folder)
 endfunction()
 
 isolab_add_tests(core isolab_core)
+# The fast stepped sine is checked on the bundled examples, read through the app's project file.
+target_link_libraries(core_test_dynamics_speed PRIVATE isolab_app)
 isolab_add_tests(app isolab_app)
 isolab_add_tests(widgets isolab_widgets)
 isolab_add_tests(cli isolab_app)
