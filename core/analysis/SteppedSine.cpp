@@ -14,6 +14,7 @@
 #include "analysis/DynamicsInternal.hpp"
 #include "analysis/ForceField.hpp"
 #include "analysis/Shooting.hpp"
+#include "analysis/SteppedSineInternal.hpp"
 
 #include <boost/numeric/odeint.hpp>
 
@@ -333,14 +334,11 @@ Sweep runSweep(const Integrator& integ, const std::vector<double>& f, double K,
     return sw;
 }
 
-struct Jump {
-    double hz = 0;
-    bool down = false;         ///< T falls across it (in sweep order): off the resonant branch
-    double lastOnBranchT = 0;  ///< T just before it, on the branch the sweep came along
-    double lastOnBranchHz = 0;
-    double lastOnBranchZ = 0, lastOnBranchP2P = 0; ///< stroke and peak-to-peak ratio there
-    bool converged = true;
-};
+using detail::ascending;
+using detail::hz;
+using detail::insertPoint;
+using detail::Jump;
+using detail::summarize;
 
 /// Bisection on frequency between sweep points i and i+1, continuing from the state before
 /// the jump. Returns nothing when the gap closes as the bracket shrinks (a steep but continuous
@@ -426,111 +424,6 @@ std::vector<Jump> refineAll(const Integrator& integ, const Sweep& sw, const FrfB
         if (auto j = refineJump(integ, sw, i))
             out.push_back(*j);
     return out;
-}
-
-/// Inserts the jump's last on-branch point into an ascending branch (unless already there).
-void insertPoint(FrfBranch& b, const Jump& j) {
-    if (!j.converged)
-        return;
-    auto& f = b.frequencyHz;
-    const auto at = std::lower_bound(f.begin(), f.end(), j.lastOnBranchHz);
-    if (at != f.end() && *at == j.lastOnBranchHz)
-        return;
-    const auto i = at - f.begin();
-    f.insert(at, j.lastOnBranchHz);
-    b.transmissibility.insert(b.transmissibility.begin() + i, j.lastOnBranchT);
-    b.responseAmplitude.insert(b.responseAmplitude.begin() + i, j.lastOnBranchZ);
-    b.peakToPeak.insert(b.peakToPeak.begin() + i, j.lastOnBranchP2P);
-    b.converged.insert(b.converged.begin() + i, j.converged);
-}
-
-FrfBranch ascending(FrfBranch b) {
-    if (b.frequencyHz.size() > 1 && b.frequencyHz.front() > b.frequencyHz.back()) {
-        std::reverse(b.frequencyHz.begin(), b.frequencyHz.end());
-        std::reverse(b.transmissibility.begin(), b.transmissibility.end());
-        std::reverse(b.responseAmplitude.begin(), b.responseAmplitude.end());
-        std::reverse(b.peakToPeak.begin(), b.peakToPeak.end());
-        std::reverse(b.converged.begin(), b.converged.end());
-    }
-    return b;
-}
-
-std::string hz(double f) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.4g Hz", f);
-    return buf;
-}
-
-/// Peak and isolation onset from a branch (ascending frequency), with the jumps for a peak
-/// that sits on a fold.
-void summarize(FrfResult& r, const std::vector<Jump>& jumps) {
-    const FrfBranch& b = r.hasUp && !r.up.frequencyHz.empty() ? r.up : r.down;
-    const auto& f = b.frequencyHz;
-    const auto& T = b.transmissibility;
-    double pf = 0, pt = -1;
-    std::size_t ip = 0;
-    auto consider = [&](const FrfBranch& br) {
-        for (std::size_t i = 0; i < br.frequencyHz.size(); ++i)
-            if (br.transmissibility[i] > pt) {
-                pt = br.transmissibility[i];
-                pf = br.frequencyHz[i];
-            }
-    };
-    if (r.hasUp)
-        consider(r.up);
-    if (r.hasDown)
-        consider(r.down);
-    if (pt < 0)
-        return;
-    bool onFold = false;
-    for (const Jump& j : jumps) // (a bisection point still in its transient is no peak)
-        if (j.down && j.converged && j.lastOnBranchT >= pt) {
-            pt = j.lastOnBranchT;
-            pf = j.lastOnBranchHz;
-            onFold = true;
-        }
-    if (!onFold) {
-        // Interpolate the maximum with a parabola in (ln f, T) through the best grid point.
-        const FrfBranch& src = [&]() -> const FrfBranch& {
-            for (const FrfBranch* br : {&r.up, &r.down})
-                for (std::size_t i = 0; i < br->frequencyHz.size(); ++i)
-                    if (br->frequencyHz[i] == pf && br->transmissibility[i] == pt)
-                        return *br;
-            return b;
-        }();
-        const auto& sf = src.frequencyHz;
-        const auto& sT = src.transmissibility;
-        std::size_t k = static_cast<std::size_t>(std::find(sf.begin(), sf.end(), pf) - sf.begin());
-        if (k > 0 && k + 1 < sf.size()) {
-            const double x0 = std::log(sf[k - 1]), x1 = std::log(sf[k]), x2 = std::log(sf[k + 1]);
-            const double y0 = sT[k - 1], y1 = sT[k], y2 = sT[k + 1];
-            const double d01 = (y1 - y0) / (x1 - x0), d12 = (y2 - y1) / (x2 - x1);
-            const double a = (d12 - d01) / (x2 - x0);
-            if (a < 0) {
-                const double xv = 0.5 * (x0 + x1) - d01 / (2 * a);
-                if (xv > x0 && xv < x2) {
-                    pf = std::exp(xv);
-                    pt = y1 + d01 * (xv - x1) + a * (xv - x0) * (xv - x1);
-                    pt = std::max(pt, y1);
-                }
-            }
-        }
-    }
-    r.summary.peakFrequencyHz = pf;
-    r.summary.peakTransmissibility = pt;
-    ip = static_cast<std::size_t>(std::lower_bound(f.begin(), f.end(), pf) - f.begin());
-    for (std::size_t i = std::max<std::size_t>(ip, 1); i < f.size(); ++i) {
-        if (T[i] < 1 && T[i - 1] >= 1) {
-            // Linear in (ln f, ln T) between the two points around T = 1.
-            const double u = std::log(T[i - 1]) / (std::log(T[i - 1]) - std::log(T[i]));
-            double onset = std::exp(std::log(f[i - 1]) + u * (std::log(f[i]) - std::log(f[i - 1])));
-            for (const Jump& j : jumps) // a jump from above 1 to below 1: the onset is the jump
-                if (j.hz > f[i - 1] && j.hz < f[i])
-                    onset = j.hz;
-            r.summary.isolationOnsetHz = std::max(onset, pf);
-            break;
-        }
-    }
 }
 
 } // namespace
