@@ -141,7 +141,9 @@ public:
                                                m_options.odeAbsTol * m_L, m_options.odeRelTol};
         // Shots at periods 0, 8, 24, 56, …: a rejected one (a jump under way, a fold near)
         // costs a few periods, and the transient gets its chance to come closer to an orbit.
-        int nextShot = m_options.shootingStart ? 0 : std::numeric_limits<int>::max();
+        // Undamped, no transient ever dies out: nothing to shortcut (the points stay "not
+        // converged" as before).
+        int nextShot = m_options.shootingStart && m_c > 0 ? 0 : std::numeric_limits<int>::max();
         State periodStart = s; // relative state at the start of period k
         std::array<double, kSamplesPerPeriod> x{}, zs{};
         State tmp{};

@@ -78,11 +78,12 @@ def jumps(freqs, T):
 
 def main():
     f = list(np.geomspace(0.6, 1.8, 120))
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     up = sweep(f)
     down = sweep(f[::-1])
-    secs = time.perf_counter() - t0
-    print(f"scipy solve_ivp DOP853 stepped sine, 120 frequencies up + down: {secs:.2f} s")
+    secs, cpu = time.perf_counter() - t0, time.process_time() - c0
+    print(f"scipy solve_ivp DOP853 stepped sine, 120 frequencies up + down: {secs:.2f} s wall, "
+          f"{cpu:.2f} s CPU")
     print("up-sweep jump between %.4f and %.4f Hz" % jumps(f, up))
     print("down-sweep jump between %.4f and %.4f Hz" % jumps(f[::-1], down))
 
