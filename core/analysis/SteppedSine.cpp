@@ -84,7 +84,7 @@ class Integrator {
 public:
     Integrator(const Model& model, const StaticResult& statics, const FrfOptions& options,
                const Progress& progress, Clock::time_point deadline)
-        : m_model(&model), m_bounds(detail::wellBounds(model, statics)),
+        : m_bounds(detail::wellBounds(model, statics)),
           m_field(model, m_bounds, options.approximateForce),
           m_qOp(statics.operatingPoint->q), m_A(statics.operatingPoint->inertia),
           m_c(model.design().viscousDamping),
@@ -187,12 +187,10 @@ public:
                         }
                     }
                     stepper.calc_state(tj, tmp);
-                    if (j == kSamplesPerPeriod) // the period's end: where the next f starts
-                    {
+                    if (j == kSamplesPerPeriod) { // the period's end: where the next f starts
                         carried = {tmp[0], tmp[1] + m_Y * w};
                         periodStart = tmp;
-                    }
-                    else {
+                    } else {
                         const auto u = static_cast<std::size_t>(j);
                         zs[u] = tmp[0];
                         // Base: absolute displacement x = z + y. Force: the force to the
@@ -272,7 +270,6 @@ private:
         return State{o.state[0], o.state[1]};
     }
 
-    const Model* m_model;
     detail::WellBounds m_bounds;
     detail::ForceField m_field; ///< after m_bounds: built from it
     double m_qOp, m_fOp = 0, m_A, m_c;
