@@ -186,6 +186,9 @@ TransmissibilityView::TransmissibilityView(QWidget* parent) : QWidget(parent) {
     lay->addWidget(m_status);
 
     setLogX(m_plot);
+    // Labelled although the stroke plot under it repeats it: the report and the exports take
+    // this plot alone.
+    m_plot->xAxis->setLabel(tr("Frequency (Hz)"));
 
     m_original = m_plot->addGraph();
     m_original->setName(tr("Original alone (linear)"));

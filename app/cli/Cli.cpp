@@ -15,7 +15,7 @@ const QList<Command>& commands() {
     static const QList<Command> table = {
         {"analyze", "FILE", analyzeOptions,
          "statics, stability, natural frequency, fn vs amplitude", runAnalyze},
-        {"frf", "FILE", frfOptions, "base-excitation transmissibility", runFrf},
+        {"frf", "FILE", frfOptions, "transmissibility (base motion or force) and stroke", runFrf},
         {"free", "FILE", freeOptions, "free response from an initial displacement", runFree},
         {"sweep", "FILE", sweepOptions, "fn, stability (and peak T) against one parameter",
          runSweep},

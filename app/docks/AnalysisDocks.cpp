@@ -22,6 +22,9 @@
 namespace isolab {
 
 namespace {
+/// The harmonic-balance step multiplier during a drag (FrfOptions::hbStepScale).
+constexpr double kDragHbStepScale = 4;
+
 QString hz(double f) { return QStringLiteral("%1 Hz").arg(f, 0, 'g', 3); }
 QString num(double v) { return QString::number(v, 'g', 3); }
 
@@ -243,6 +246,10 @@ void AnalysisDocks::updateHarmonicBalance() {
         FrfOptions o;
         o.method = FrfMethod::HarmonicBalance;
         o.harmonics = r->model->design().excitation.harmonics;
+        // During a drag a coarser continuation step (the same folds, ~3× fewer points) keeps
+        // the nonlinear curve within a frame; the release computes it at the full step.
+        if (m_project->isPreviewing())
+            o.hbStepScale = kDragHbStepScale;
         try {
             m_hb = harmonicBalanceFrf(*r->model, r->statics, o);
         } catch (const std::exception& e) {

@@ -191,7 +191,9 @@ std::vector<Figure> buildFigures(const ReportData& d, int w, int h) {
                     if (std::isfinite(it->value))
                         top = std::max(top, it->value);
             plt->yAxis->setRange(0.0, std::max(top * 1.15, 1e-6));
-            plt->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignRight);
+            // The legend may have moved out of the axis rect (legendAbove): then nothing to align.
+            if (plt->axisRect()->insetLayout()->elementCount() > 0)
+                plt->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignRight);
             cap += QObject::tr(", combined isolator (black; dashed grey: its linear fn) and "
                                "original system alone (blue)");
         } else {

@@ -322,7 +322,7 @@ HtmlTable resultsTable(const ReportData& d, int section) {
     add(peakT + QStringLiteral(" (linear)"), [&](const SystemResults& s) { return peakText(s.linear); });
     add(peakT + QStringLiteral(" (harmonic balance)"),
         [&](const SystemResults& s) { return peakText(s.hb); });
-    add(QStringLiteral("Jumps down ↓, up ↑ (harmonic balance)"), [&](const SystemResults& s) {
+    add(QStringLiteral("Jump down, up (harmonic balance)"), [&](const SystemResults& s) {
         if (!s.hb)
             return kDash;
         if (s.hb->status == Status::Unbounded)
@@ -351,11 +351,11 @@ HtmlTable resultsTable(const ReportData& d, int section) {
         add(QStringLiteral("Isolation onset (time domain)"), [&](const SystemResults& s) {
             return s.time ? hzText(s.time->summary.isolationOnsetHz) : kDash;
         });
-        add(QStringLiteral("Jump-down frequency"), [&](const SystemResults& s) {
-            return jumpText(s.time, s.time ? s.time->summary.jumpDownHz : std::nullopt);
-        });
-        add(QStringLiteral("Jump-up frequency"), [&](const SystemResults& s) {
-            return jumpText(s.time, s.time ? s.time->summary.jumpUpHz : std::nullopt);
+        add(QStringLiteral("Jump down, up (time domain)"), [&](const SystemResults& s) {
+            if (!s.time)
+                return kDash;
+            return QStringLiteral("%1, %2").arg(jumpText(s.time, s.time->summary.jumpDownHz),
+                                                jumpText(s.time, s.time->summary.jumpUpHz));
         });
     }
     add(QStringLiteral("Free response: period, log decrement"), [&](const SystemResults& s) {

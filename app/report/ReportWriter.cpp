@@ -115,8 +115,12 @@ public:
         };
         int from = 0;
         const int n = static_cast<int>(t.rows.size());
-        // Kept whole when it fits a page: on the next one if not on this.
-        if (auto whole = document(html(0, n, true, true)); whole->size().height() <= m_height) {
+        // Kept whole when it fits a page: on the next one if not on this, unless that would
+        // leave this page mostly empty (then it is split, the header repeated).
+        auto whole = document(html(0, n, true, true));
+        const double h = whole->size().height();
+        const bool fitsHere = m_y == 0 || m_y + space + h <= m_height;
+        if (h <= m_height && (fitsHere || remaining() < 0.4 * m_height)) {
             auto b = std::make_shared<Block>();
             b->doc = std::move(whole);
             add(b, space);
@@ -225,7 +229,9 @@ bool ReportWriter::write(const QString& pdfPath, QString* error) {
         flow.addTable(report::comfortTable(m_data, section++), mm(6));
 
     const int figW = qRound(content.width());
-    const int figH = qRound(mm(96));
+    // 88 mm: the first figure with its heading and caption fits under the results and
+    // equilibria tables on a page that is half full (with 96 mm it went to the next page).
+    const int figH = qRound(mm(88));
     std::vector<report::Figure> figures = report::buildFigures(m_data, figW, figH);
     report::appendComfortFigures(figures, m_data, figW, figH);
     if (!figures.empty()) {

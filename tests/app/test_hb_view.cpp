@@ -28,12 +28,14 @@ using Series = TransmissibilityView::Series;
 
 namespace {
 /// The harmonic-balance branch of a design, computed here from the core (what the view must show).
-FrfResult coreHb(const Design& d) {
+/// `stepScale` 4 is what a drag uses (the coarser continuation step, refined on release).
+FrfResult coreHb(const Design& d, double stepScale = 1) {
     const Model m = Model::build(d);
     const StaticResult st = analyzeStatics(m);
     FrfOptions o;
     o.method = FrfMethod::HarmonicBalance;
     o.harmonics = d.excitation.harmonics;
+    o.hbStepScale = stepScale;
     return harmonicBalanceFrf(m, st, o);
 }
 
@@ -96,10 +98,11 @@ private slots:
             const QPoint at(p0.x(), int(std::lround(ya->coordToPixel(y0 * k / kLow + dy))));
             QTest::mouseMove(ed->plot(), at);
             QVERIFY(p->isPreviewing());
-            // The view shows the branch of the previewed design, whatever it is.
-            QCOMPARE(t->series(Series::Hb), points(coreHb(p->design()).up));
+            // The view shows the branch of the previewed design, whatever it is, at the drag's
+            // coarser step: the nonlinear curve, never the linear one.
+            const auto hb = coreHb(p->design(), 4);
+            QCOMPARE(t->series(Series::Hb), points(hb.up));
             const auto m = t->markers();
-            const auto hb = coreHb(p->design());
             QCOMPARE(m.size(), hb.folds.size());
             if (!m.empty()) {
                 ++withFolds;
@@ -115,6 +118,8 @@ private slots:
                             QPoint(p0.x(), int(std::lround(ya->coordToPixel(3 * y0 + dy)))));
         QCOMPARE(p->undoStack()->count(), undoBefore + 1);
         QVERIFY(!t->markers().empty());
+        // Refined on release: the full-step branch of the committed design.
+        QCOMPARE(t->series(Series::Hb), points(coreHb(p->committedDesign()).up));
         p->undoStack()->undo();
         QCoreApplication::processEvents();
         QCOMPARE(getParameter(p->committedDesign(), "added[0].stiffness"), kLow);

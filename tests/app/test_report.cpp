@@ -138,8 +138,9 @@ private:
         QVERIFY(alone);
         QVERIFY(text.contains(QString::number(alone->fnHz, 'f', 3) + " Hz"));
         for (const char* s : {"Design", "Results", "Figures", "Stiffness", "balance →",
-                              "Escape amplitude", "Jump-down frequency", "Figure 1.", "Figure 5."})
-            QVERIFY2(text.contains(QString::fromUtf8(s)), s);
+                              "Escape amplitude", "Jump down, up (time domain)",
+                              "Jump down, up (harmonic balance)", "Figure 1.", "Figure 5."})
+            QVERIFY2(text.simplified().contains(QString::fromUtf8(s)), s); // a cell may wrap
         QVERIFY2(!text.contains("nan", Qt::CaseInsensitive), "a NaN is printed");
         QVERIFY(!text.contains("inf ", Qt::CaseInsensitive));
         QVERIFY(text.contains(QStringLiteral("Page %1 of %1").arg(pages)));
@@ -192,7 +193,8 @@ private slots:
             QSKIP("poppler-utils not installed");
         const QString text = tool("pdftotext", {"-enc", "UTF-8", pdf, "-"});
         QVERIFY(text.contains("example:driver-seat"));
-        QVERIFY(!text.contains("Jump-down frequency")); // no time domain asked for
+        QVERIFY(!text.simplified().contains("up (time domain)")); // no time domain asked for
+        QVERIFY(text.simplified().contains("Jump down, up (harmonic balance)"));
     }
 
     void invalidDesignStillReports() {
@@ -204,7 +206,7 @@ private slots:
         QString error;
         int pages = 0;
         QVERIFY2(writeReport(d, pdf, o, &error, {}, &pages), qPrintable(error));
-        QCOMPARE(pages, 1);
+        QVERIFY2(pages <= 2, qPrintable(QString::number(pages))); // design, dashes, the reason
         if (QStandardPaths::findExecutable("pdftotext").isEmpty())
             QSKIP("poppler-utils not installed");
         const QString text = tool("pdftotext", {"-enc", "UTF-8", pdf, "-"});

@@ -179,7 +179,11 @@ private slots:
     }
     void examplesAgreeWithExactPath() {
         QFETCH(QString, name);
-        const Model m = Model::build(exampleDesign(name.toUtf8().constData()));
+        // 60 frequencies, not the examples' 200: the exact reference costs ~2 min at 200 (more
+        // under the sanitizers), and both paths see the same grid either way.
+        Design d = exampleDesign(name.toUtf8().constData());
+        d.excitation.points = 60;
+        const Model m = Model::build(d);
         const StaticResult st = analyzeStatics(m);
         FrfOptions o;
         o.method = FrfMethod::Time;
