@@ -21,6 +21,10 @@ void makeWrapping(QLabel* l) {
     l->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
 }
 void setWrappedText(QLabel* l, const QString& text) {
+    // Only a change: each new text re-lays out the panel's wrapped labels (a drag sets every
+    // row on every mouse move, most of them unchanged).
+    if (l->text() == text)
+        return;
     l->setText(text);
     l->setToolTip(text.size() > 40 ? text : QString());
 }

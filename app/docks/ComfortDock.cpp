@@ -34,6 +34,8 @@ ComfortDock::ComfortDock(QMainWindow* window, Project* project, AnalysisRunner* 
     connect(project, &Project::designChanged, this, &ComfortDock::schedule);
     // A hidden tab does not run the time domain; showing it runs what is stale.
     connect(m_dock, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+        if (visible && m_linearStale)
+            updateLinear();
         if (visible && m_stale && !m_running)
             schedule();
     });
@@ -118,10 +120,18 @@ void ComfortDock::onCheap(const std::shared_ptr<const CheapResults>& r) {
         m_view->setSpectrum(spectrum);
         m_shownSpectrum = spectrum;
     }
+    // A hidden tab waits until it is shown: its spectra and figures cost as much as the rest
+    // of a drag's mouse move (15 % of it on driver-seat).
+    // (A tab behind another is "visible" to Qt but has no visible region.)
+    if (!m_dock->isVisible() || m_dock->visibleRegion().isEmpty()) {
+        m_linearStale = true;
+        return;
+    }
     updateLinear();
 }
 
 void ComfortDock::updateLinear() {
+    m_linearStale = false;
     m_linear.reset();
     if (!m_cheap || !m_cheap->model) {
         m_view->clearLinear(m_cheap ? tr("Invalid design: %1").arg(m_cheap->error) : QString());

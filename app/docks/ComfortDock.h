@@ -66,6 +66,7 @@ private:
     bool m_running = false;
     bool m_stale = true;
     double m_linearMs = 0;
+    bool m_linearStale = false; ///< the linear figures wait for the tab to be shown
     QList<QFutureWatcherBase*> m_jobs; ///< running (the latest) or cancelled, not yet finished
 };
 

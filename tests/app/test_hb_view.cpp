@@ -108,6 +108,12 @@ private slots:
                 ++withFolds;
                 firstFold << m.front().first;
                 QVERIFY2(m.front().second.startsWith("jump"), qPrintable(m.front().second));
+                // Documentation image of the drag (README), when asked for: the nonlinear curve
+                // with its folds, mid-drag.
+                if (i == steps - 2 && !qEnvironmentVariableIsEmpty("ISOLAB_SHOT_DIR")) {
+                    QCoreApplication::processEvents();
+                    w.grab().save(qEnvironmentVariable("ISOLAB_SHOT_DIR") + "/drag-hb-carrella-qzs.png");
+                }
             }
         }
         QVERIFY2(withFolds >= 2, qPrintable(QString("folds in %1 of %2 steps").arg(withFolds).arg(steps)));

@@ -9,6 +9,7 @@
 #include "CurveViews.h"
 
 #include <QApplication>
+#include <QDockWidget>
 #include <QElapsedTimer>
 #include <QTest>
 #include <qcustomplot.h>
@@ -30,6 +31,12 @@ int main(int argc, char** argv) {
         return 2;
     }
     QApplication::processEvents();
+    // Which tabs are shown matters (a hidden tab waits): say so with the figures.
+    QStringList shown;
+    for (auto* d : w.findChildren<QDockWidget*>())
+        if (d->isVisible() && !d->visibleRegion().isEmpty())
+            shown << d->windowTitle();
+    std::printf("docks shown: %s\n", qPrintable(shown.join(", ")));
     auto* ed = w.potentialEditor();
     ed->plot()->replot();
     if (ed->handles().isEmpty()) {
