@@ -35,7 +35,8 @@ StrokePlot::StrokePlot(QWidget* parent) : QObject(parent) {
     m_limitText = new QCPItemText(m_plot);
     m_limitText->position->setTypeX(QCPItemPosition::ptAxisRectRatio);
     m_limitText->position->setTypeY(QCPItemPosition::ptPlotCoords);
-    m_limitText->setPositionAlignment(Qt::AlignLeft | Qt::AlignBottom);
+    // Under its line: the line is often the top of the plot, where text above it is cut.
+    m_limitText->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
     m_limitText->setColor(plot::unstableColor());
     QFont f = m_limitText->font();
     f.setPointSizeF(8);
