@@ -118,9 +118,9 @@ public:
         // Kept whole when it fits a page: on the next one if not on this, unless that would
         // leave this page mostly empty (then it is split, the header repeated).
         auto whole = document(html(0, n, true, true));
-        const double h = whole->size().height();
-        const bool fitsHere = m_y == 0 || m_y + space + h <= m_height;
-        if (h <= m_height && (fitsHere || remaining() < 0.4 * m_height)) {
+        const double wholeHeight = whole->size().height();
+        const bool fitsHere = m_y == 0 || m_y + space + wholeHeight <= m_height;
+        if (wholeHeight <= m_height && (fitsHere || remaining() < 0.4 * m_height)) {
             auto b = std::make_shared<Block>();
             b->doc = std::move(whole);
             add(b, space);
