@@ -265,8 +265,8 @@ void TransmissibilityView::setExcitation(const Excitation& e, Coordinate coordin
 }
 
 void TransmissibilityView::updateLabels() {
-    const QString what = m_force ? tr("Force transmissibility |F_T|/F0")
-                                 : tr("Transmissibility |X|/|Y|");
+    // "|F_T|/F0" does not fit beside a low plot: the tooltip and the manual say it.
+    const QString what = m_force ? tr("Force transmissibility") : tr("Transmissibility |X|/|Y|");
     m_plot->yAxis->setLabel(m_db ? tr("%1 (dB)").arg(m_force ? tr("Force transmissibility")
                                                              : tr("Transmissibility"))
                                  : what);
