@@ -485,8 +485,11 @@ void TransmissibilityView::redraw() {
     } else if (!m_timeMessage.isEmpty()) {
         status << m_timeMessage;
     }
-    m_status->setText(status.join(QStringLiteral(" · ")));
-    m_readout->setText(readoutAt(m_evalFreq->value()));
+    // Only a change: a new text re-lays out the wrapped labels, on every mouse move of a drag.
+    if (const QString st = status.join(QStringLiteral(" · ")); st != m_status->text())
+        m_status->setText(st);
+    if (const QString rd = readoutAt(m_evalFreq->value()); rd != m_readout->text())
+        m_readout->setText(rd);
     m_plot->replot(QCustomPlot::rpQueuedReplot);
     m_stroke->setData(m_hbData ? &*m_hbData : nullptr, m_timeData ? &*m_timeData : nullptr);
 }
