@@ -101,12 +101,10 @@ HbSystem::HbSystem(const Model& model, const StaticResult& statics, int harmonic
 double HbSystem::omega(double mu) const { return m_wRef * std::exp(m_h * mu); }
 double HbSystem::mu(double omega) const { return std::log(omega / m_wRef) / m_h; }
 
-long g_resCalls = 0, g_jacCalls = 0, g_samples = 0;
 bool HbSystem::sample(const Eigen::VectorXd& y) const {
     if (m_sampled && y.size() == m_lastY.size() && y == m_lastY)
         return m_sampleOk;
     m_lastY = y;
-    ++g_samples;
     m_sampled = true;
     m_sampleOk = false;
     m_z.noalias() = m_E * y.head(m_N);
@@ -159,7 +157,6 @@ void HbSystem::galerkin(Eigen::Ref<Eigen::MatrixXd> G, double scale, bool antipe
 }
 
 bool HbSystem::residual(const Eigen::VectorXd& y, Eigen::VectorXd& r, Eigen::MatrixXd* jac) const {
-    ++g_resCalls; if (jac) ++g_jacCalls;
     if (!sample(y))
         return false;
     const auto x = y.head(m_N);
