@@ -69,7 +69,10 @@ void summarize(FrfResult& r, const std::vector<Jump>& jumps) {
             onFold = true;
         }
     if (!onFold) {
-        // Interpolate the maximum with a parabola in (ln f, T) through the best grid point.
+        // Interpolate the maximum through the best grid point and its neighbours with a
+        // parabola in (f², 1/T²): exact for a linear resonance's receptance and within a
+        // fraction of a percent for its transmissibility, where a parabola in T overshoots a
+        // sharp peak on a coarse grid.
         const FrfBranch& src = [&]() -> const FrfBranch& {
             for (const FrfBranch* br : {&r.up, &r.down})
                 for (std::size_t i = 0; i < br->frequencyHz.size(); ++i)
@@ -80,17 +83,28 @@ void summarize(FrfResult& r, const std::vector<Jump>& jumps) {
         const auto& sf = src.frequencyHz;
         const auto& sT = src.transmissibility;
         std::size_t k = static_cast<std::size_t>(std::find(sf.begin(), sf.end(), pf) - sf.begin());
-        if (k > 0 && k + 1 < sf.size()) {
-            const double x0 = std::log(sf[k - 1]), x1 = std::log(sf[k]), x2 = std::log(sf[k + 1]);
-            const double y0 = sT[k - 1], y1 = sT[k], y2 = sT[k + 1];
+        // Not across a jump, nor over unevenly spaced points (a bisection point next to a
+        // fold, where T has a vertical tangent and a parabola invents a higher peak).
+        bool smooth = k > 0 && k + 1 < sf.size();
+        if (smooth) {
+            const double ratio = (sf[k] - sf[k - 1]) / (sf[k + 1] - sf[k]);
+            smooth = ratio > 0.25 && ratio < 4;
+            for (const Jump& j : jumps)
+                if (j.hz >= sf[k - 1] && j.hz <= sf[k + 1])
+                    smooth = false;
+        }
+        if (smooth) {
+            const double x0 = sf[k - 1] * sf[k - 1], x1 = sf[k] * sf[k], x2 = sf[k + 1] * sf[k + 1];
+            const double y0 = 1 / (sT[k - 1] * sT[k - 1]), y1 = 1 / (sT[k] * sT[k]),
+                         y2 = 1 / (sT[k + 1] * sT[k + 1]);
             const double d01 = (y1 - y0) / (x1 - x0), d12 = (y2 - y1) / (x2 - x1);
             const double a = (d12 - d01) / (x2 - x0);
-            if (a < 0) {
+            if (a > 0) {
                 const double xv = 0.5 * (x0 + x1) - d01 / (2 * a);
-                if (xv > x0 && xv < x2) {
-                    pf = std::exp(xv);
-                    pt = y1 + d01 * (xv - x1) + a * (xv - x0) * (xv - x1);
-                    pt = std::max(pt, y1);
+                const double yv = y1 + d01 * (xv - x1) + a * (xv - x0) * (xv - x1);
+                if (xv > x0 && xv < x2 && yv > 0) {
+                    pf = std::sqrt(xv);
+                    pt = std::max(1 / std::sqrt(yv), pt);
                 }
             }
         }

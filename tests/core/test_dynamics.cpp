@@ -130,6 +130,34 @@ private slots:
         QVERIFY(std::abs(*r.summary.isolationOnsetHz / (std::numbers::sqrt2 * fn) - 1) < 0.01);
     }
 
+    // A sharp linear resonance (ζ = 0.02) between grid points 8 % apart: the reported peak is
+    // the closed form's, not a parabola through T that overshoots it by several percent.
+    void linearPeakBetweenCoarseGridPoints() {
+        constexpr double zeta = 0.02;
+        const Model m = Model::build(linearDesign(zeta));
+        const StaticResult st = handStatics(m);
+        const double fn = st.operatingPoint->fnHz;
+        FrfOptions o;
+        o.method = FrfMethod::Time;
+        o.direction = SweepDirection::Up;
+        // Off-centre: the peak falls between the grid points 0.97 fn and 1.05 fn.
+        for (const double r : {0.6, 0.75, 0.9, 0.97, 1.05, 1.2, 1.5})
+            o.frequenciesHz.push_back(r * fn);
+        const FrfResult r = computeFrf(m, st, o);
+        QCOMPARE(r.status, Status::Ok);
+        const double rp = std::sqrt(std::sqrt(1 + 8 * zeta * zeta) - 1) / (2 * zeta);
+        const double tp = closedForm(rp, zeta);
+        double sampled = 0;
+        for (double t : r.up.transmissibility)
+            sampled = std::max(sampled, t);
+        QVERIFY(r.summary.peakTransmissibility && r.summary.peakFrequencyHz);
+        qInfo("peak %.4f (closed form %.4f, best sample %.4f) at %.5f fn (%.5f)",
+              *r.summary.peakTransmissibility, tp, sampled, *r.summary.peakFrequencyHz / fn, rp);
+        QVERIFY(sampled < 0.8 * tp); // the grid really misses the peak
+        QVERIFY(std::abs(*r.summary.peakTransmissibility / tp - 1) < 5e-3);
+        QVERIFY(std::abs(*r.summary.peakFrequencyHz / (rp * fn) - 1) < 1e-3);
+    }
+
     void duffingJumpMatchesHarmonicBalanceFold() {
         const Model m = Model::build(duffingDesign());
         const StaticResult st = handStatics(m);
