@@ -1,5 +1,6 @@
 #include "ExcitationBar.h"
 
+#include "FlowLayout.h"
 #include "Units.h"
 #include "ValueSpinBox.h"
 #include "model/DesignFields.hpp"
@@ -13,9 +14,17 @@
 namespace isolab {
 
 ExcitationBar::ExcitationBar(QWidget* parent) : QWidget(parent) {
-    auto* row = new QHBoxLayout(this);
-    row->setContentsMargins(0, 0, 0, 0);
-    row->setSpacing(4);
+    // Groups that wrap as a whole onto a second row when the window is narrow.
+    auto* flow = new FlowLayout(this);
+    auto group = [this, flow](std::initializer_list<QWidget*> widgets) {
+        auto* box = new QWidget(this);
+        auto* row = new QHBoxLayout(box);
+        row->setContentsMargins(0, 0, 0, 0);
+        row->setSpacing(4);
+        for (QWidget* w : widgets)
+            row->addWidget(w);
+        flow->addWidget(box);
+    };
 
     m_kind = new QComboBox(this);
     m_kind->setObjectName("excitationKind");
@@ -64,22 +73,10 @@ ExcitationBar::ExcitationBar(QWidget* parent) : QWidget(parent) {
     m_timeBox->setToolTip(tr("Stepped-sine sweeps up and down off the GUI thread after each "
                              "edit: the independent check of the harmonic balance"));
 
-    row->addWidget(m_kind);
-    row->addWidget(m_amplitudeLabel);
-    row->addWidget(m_amplitude);
-    row->addWidget(m_forceLabel);
-    row->addWidget(m_force);
-    row->addWidget(new QLabel(tr("f"), this));
-    row->addWidget(m_fMin);
-    row->addWidget(new QLabel(tr("…"), this));
-    row->addWidget(m_fMax);
-    row->addWidget(new QLabel(tr("points"), this));
-    row->addWidget(m_points);
-    row->addWidget(new QLabel(tr("H"), this));
-    row->addWidget(m_harmonics);
-    row->addWidget(m_dbBox);
-    row->addWidget(m_timeBox);
-    row->addStretch(1);
+    group({m_kind, m_amplitudeLabel, m_amplitude, m_forceLabel, m_force});
+    group({new QLabel(tr("f"), this), m_fMin, new QLabel(tr("…"), this), m_fMax});
+    group({new QLabel(tr("points"), this), m_points, new QLabel(tr("H"), this), m_harmonics});
+    group({m_dbBox, m_timeBox});
     showKind(ExcitationKind::Base);
 
     auto edited = [this](ValueSpinBox* box, const char* path, const double* factor) {
