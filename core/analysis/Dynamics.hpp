@@ -34,9 +34,9 @@ struct FrfOptions {
     double odeAbsTol = 1e-12; ///< scaled by the amplitude
     int maxPeriods = 4000;    ///< per frequency, then the point is flagged "not converged"
     bool parallel = true;     ///< up and down sweeps on two threads
-    /// Time method: read an all-analytic force law from a piecewise Chebyshev fit built once
-    /// per sweep (checked error below 1e-12 of the force scale); false: the elements
-    /// themselves on every right-hand-side call (the reference path of the tests).
+    /// Time and HB methods: read an all-analytic force law from a piecewise Chebyshev fit built
+    /// once per sweep or branch (checked error below 1e-12 of the force scale); false: the
+    /// elements themselves on every evaluation (the reference path of the tests).
     bool approximateForce = true;
     /// Time method: start each frequency on the stable periodic orbit that the carried state
     /// settles to, found by shooting (Newton on the period map), where that orbit is clear

@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 namespace isolab {
 namespace {
@@ -194,7 +195,11 @@ HbBranch traceHarmonicBalance(const Model& model, const StaticResult& statics,
     const double logStep = std::log(fMax / fMin) / std::max(1, points - 1);
     const double fRef = statics.operatingPoint->fnHz > 0 ? statics.operatingPoint->fnHz
                                                          : std::sqrt(fMin * fMax);
-    const detail::HbSystem sys(model, statics, out.harmonics, force, drive, fRef, logStep);
+    std::optional<detail::ForceField> field;
+    if (options.approximateForce)
+        field.emplace(model, detail::wellBounds(model, statics));
+    const detail::HbSystem sys(model, statics, out.harmonics, force, drive, fRef, logStep,
+                               field && field->approximated() ? &*field : nullptr);
     Tracer tr(sys);
     const int N = sys.unknowns();
     const double L = sys.length();

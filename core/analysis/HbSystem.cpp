@@ -56,13 +56,14 @@ LogDet logDet(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu) {
 }
 
 HbSystem::HbSystem(const Model& model, const StaticResult& statics, int harmonics, bool force,
-                   double drive, double fRef, double logStep)
-    : m_model(&model), m_bounds(wellBounds(model, statics)), m_H(std::max(1, harmonics)),
+                   double drive, double fRef, double logStep, const ForceField* field)
+    : m_model(&model), m_field(field),
+      m_bounds(field ? field->bounds() : wellBounds(model, statics)), m_H(std::max(1, harmonics)),
       m_N(2 * m_H + 1),
       // ≥ 4H+1 samples (the cubic term of a polynomial is then alias-free); at least 32 for
       // the non-polynomial elements, whose spectrum does not end at 3H.
       m_Ns(std::max(32, 4 * m_H + 4)), m_force(force), m_qOp(statics.operatingPoint->q),
-      m_fOp(model.eval(Group::Total, m_qOp).F), m_A(statics.operatingPoint->inertia),
+      m_fOp(field ? field->force(m_qOp) : model.eval(Group::Total, m_qOp).F), m_A(statics.operatingPoint->inertia),
       m_c(model.design().viscousDamping), m_K0(statics.operatingPoint->stiffness),
       m_drive(drive), m_wRef(kTwoPi * fRef), m_h(logStep) {
     // Scales: amplitudes in units of Y (base) or of the quasi-static deflection F0/(A ω_ref²)
@@ -98,6 +99,16 @@ HbSystem::HbSystem(const Model& model, const StaticResult& statics, int harmonic
     m_Ja.resize(m_N + 1, m_N + 1);
 }
 
+void HbSystem::forceStiffness(double q, double& f, double& k) const {
+    if (m_field) {
+        m_field->forceStiffness(q, f, k);
+        return;
+    }
+    const PointValue p = m_model->eval(Group::Total, q);
+    f = p.F;
+    k = p.K;
+}
+
 double HbSystem::omega(double mu) const { return m_wRef * std::exp(m_h * mu); }
 double HbSystem::mu(double omega) const { return std::log(omega / m_wRef) / m_h; }
 
@@ -111,10 +122,11 @@ bool HbSystem::sample(const Eigen::VectorXd& y) const {
     for (int j = 0; j < m_Ns; ++j) {
         const double q = m_qOp + m_L * m_z[j];
         const double qc = std::clamp(q, m_bounds.lo, m_bounds.hi);
-        const PointValue p = m_model->eval(Group::Total, qc);
+        double F, K;
+        forceStiffness(qc, F, K);
         // Outside the well (a Newton iterate may overshoot) the force continues linearly.
-        m_f[j] = p.F - m_fOp + p.K * (q - qc);
-        m_k[j] = p.K;
+        m_f[j] = F - m_fOp + K * (q - qc);
+        m_k[j] = K;
         if (!std::isfinite(m_f[j]) || !std::isfinite(m_k[j]))
             return false;
     }
@@ -236,7 +248,9 @@ void HbSystem::outputs(const Eigen::VectorXd& y, double& transmissibility, doubl
     double fa = 0, fb = 0;
     for (int j = 0; j < m_Ns; ++j) {
         const double q = std::clamp(m_qOp + z[j], m_bounds.lo, m_bounds.hi);
-        const double f = m_model->eval(Group::Total, q).F - m_fOp;
+        double f, k;
+        forceStiffness(q, f, k);
+        f -= m_fOp;
         fa += m_Einv(1, j) * f;
         fb += m_Einv(2, j) * f;
     }

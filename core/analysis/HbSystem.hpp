@@ -8,7 +8,9 @@
 /// unit of μ is one grid step). Residual, scaled by S = A ω_ref² L:
 ///     R = (A ω² D² x L + c ω D x L + AFT[f(z)] − P e_b1) / S,  f(z) = F(q_op + z) − F(q_op),
 /// with P = A Y ω² (base) or F0 (force). AFT: f sampled at Ns ≥ 4H+1 points of the period and
-/// transformed back; its Jacobian uses the model's exact K(q), so Newton is analytic.
+/// transformed back; its Jacobian uses the model's exact K(q), so Newton is analytic. With a
+/// ForceField, F and K come from its checked Chebyshev fit of the same force law (an elastica
+/// or a series chain then costs what a polynomial costs; the fit's K is its exact derivative).
 ///
 /// The Jacobian's K part (and both Hill matrices) are Galerkin matrices of the sampled K,
 /// filled from K's discrete Fourier sums C_n, S_n (n ≤ 2H+1) by the product-to-sum identities:
@@ -16,6 +18,7 @@
 /// are kept (an HbSystem is used by one thread at a time).
 
 #include "analysis/DynamicsInternal.hpp"
+#include "analysis/ForceField.hpp"
 
 #include <Eigen/Dense>
 
@@ -35,8 +38,9 @@ LogDet logDet(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu);
 
 class HbSystem {
 public:
+    /// `field` (may be null: the model itself) must outlive the system.
     HbSystem(const Model& model, const StaticResult& statics, int harmonics, bool force,
-             double drive, double fRef, double logStep);
+             double drive, double fRef, double logStep, const ForceField* field = nullptr);
 
     int harmonics() const { return m_H; }
     int unknowns() const { return m_N; }
@@ -88,7 +92,11 @@ private:
     /// basis (N+1 × N+1), into the top-left corner of G.
     void galerkin(Eigen::Ref<Eigen::MatrixXd> G, double scale, bool antiperiodic) const;
 
+    /// F and K at q inside the well bounds.
+    void forceStiffness(double q, double& f, double& k) const;
+
     const Model* m_model;
+    const ForceField* m_field;
     WellBounds m_bounds;
     int m_H, m_N, m_Ns;
     bool m_force;

@@ -1,5 +1,6 @@
 // Harmonic balance, whole branch with the stability of every point, H = 7, the examples'
-// default grids: carrella-qzs (0.05–20 Hz) and driver-seat (0.2–20 Hz), 200 points each.
+// default grids: carrella-qzs (0.05–20 Hz) and driver-seat (0.2–20 Hz), 200 points each;
+// each with the force read from its Chebyshev fit (exact:0, the default) and from the elements.
 // The designs are those of resources/examples (the bench links the core only).
 #include "analysis/Dynamics.hpp"
 
@@ -32,6 +33,9 @@ void run(benchmark::State& state, const Design& d, double stepScale = 1) {
     o.method = FrfMethod::HarmonicBalance;
     o.harmonics = 7;
     o.hbStepScale = stepScale;
+    // exact:1 evaluates the elements on every sample; exact:0 reads the Chebyshev force fit
+    // (the default) and includes building it in every iteration.
+    o.approximateForce = state.range(0) == 0;
     std::size_t points = 0, folds = 0;
     for (auto _ : state) {
         const FrfResult r = harmonicBalanceFrf(m, st, o);
@@ -58,9 +62,9 @@ void BM_HbCarrellaQzsCoarse4(benchmark::State& state) {
 void BM_HbDriverSeatCoarse4(benchmark::State& state) {
     run(state, qzs(80, 60, 9128, 2000, 0.15, 0.0602, {-0.06, 0.06}, 0.002, 0.2, 20), 4);
 }
-BENCHMARK(BM_HbCarrellaQzs)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_HbDriverSeat)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_HbCarrellaQzsCoarse4)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_HbDriverSeatCoarse4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HbCarrellaQzs)->ArgName("exact")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HbDriverSeat)->ArgName("exact")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HbCarrellaQzsCoarse4)->ArgName("exact")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HbDriverSeatCoarse4)->ArgName("exact")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 } // namespace
