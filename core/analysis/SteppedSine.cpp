@@ -385,7 +385,8 @@ std::optional<Jump> refineJump(const Integrator& integ, const Sweep& sw, std::si
 }
 
 /// Grid intervals that look like jumps: the neighbouring-point change in log T well above the
-/// neighbours' changes. When the other sweep is known, only where the two disagree (hysteresis).
+/// neighbours' changes. When the other sweep is known, only where the two disagree (hysteresis)
+/// or the drop is steep.
 std::vector<std::size_t> jumpCandidates(const FrfBranch& b, const FrfBranch* other) {
     const auto& T = b.transmissibility;
     const std::size_t n = T.size();
@@ -406,8 +407,13 @@ std::vector<std::size_t> jumpCandidates(const FrfBranch& b, const FrfBranch* oth
     };
     for (std::size_t i = 0; i + 1 < n; ++i) {
         const double left = i > 0 ? d[i - 1] : 0.0, right = i + 2 < n ? d[i + 1] : 0.0;
+        // A drop by more than a factor 1.6 is bisected even where both sweeps agree: a
+        // hysteresis narrower than the grid step leaves them on the same branch at every grid
+        // point (series-negative-stiffness, 2 % wide). A steep continuous curve is told apart
+        // by the bisection itself (its gap closes).
+        const bool steep = d[i] > 0.5 && d[i] > 4 * std::min(left, right);
         if (d[i] > 0.05 && d[i] > 2 * std::min(left, right) &&
-            (differs(b.frequencyHz[i], T[i]) || differs(b.frequencyHz[i + 1], T[i + 1])))
+            (steep || differs(b.frequencyHz[i], T[i]) || differs(b.frequencyHz[i + 1], T[i + 1])))
             c.emplace_back(d[i], i);
     }
     std::sort(c.begin(), c.end(), [](auto& x, auto& y) { return x.first > y.first; });

@@ -84,24 +84,33 @@ void summarize(FrfResult& r, const std::vector<Jump>& jumps) {
         const auto& sT = src.transmissibility;
         std::size_t k = static_cast<std::size_t>(std::find(sf.begin(), sf.end(), pf) - sf.begin());
         // Not across a jump, nor over unevenly spaced points (a bisection point next to a
-        // fold, where T has a vertical tangent and a parabola invents a higher peak).
+        // fold, where T has a vertical tangent and a parabola invents a higher peak); and only
+        // where a fourth point confirms the parabola (within 15 % in 1/T²): a drop off a
+        // softening fold that no sweep resolved looks like a sharp peak to three points.
+        auto x = [&](std::size_t i) { return sf[i] * sf[i]; };
+        auto y = [&](std::size_t i) { return 1 / (sT[i] * sT[i]); };
         bool smooth = k > 0 && k + 1 < sf.size();
         if (smooth) {
             const double ratio = (sf[k] - sf[k - 1]) / (sf[k + 1] - sf[k]);
             smooth = ratio > 0.25 && ratio < 4;
+            const double lo = sf[k >= 2 ? k - 2 : k - 1], hi = sf[std::min(k + 2, sf.size() - 1)];
             for (const Jump& j : jumps)
-                if (j.hz >= sf[k - 1] && j.hz <= sf[k + 1])
+                if (j.hz >= lo && j.hz <= hi)
                     smooth = false;
         }
         if (smooth) {
-            const double x0 = sf[k - 1] * sf[k - 1], x1 = sf[k] * sf[k], x2 = sf[k + 1] * sf[k + 1];
-            const double y0 = 1 / (sT[k - 1] * sT[k - 1]), y1 = 1 / (sT[k] * sT[k]),
-                         y2 = 1 / (sT[k + 1] * sT[k + 1]);
+            const double x0 = x(k - 1), x1 = x(k), x2 = x(k + 1);
+            const double y0 = y(k - 1), y1 = y(k), y2 = y(k + 1);
             const double d01 = (y1 - y0) / (x1 - x0), d12 = (y2 - y1) / (x2 - x1);
             const double a = (d12 - d01) / (x2 - x0);
-            if (a > 0) {
+            auto parabola = [&](double xv) { return y1 + d01 * (xv - x1) + a * (xv - x0) * (xv - x1); };
+            int confirmed = 0, refuted = 0;
+            for (const std::size_t c : {k - 2, k + 2})
+                if (c < sf.size()) // k − 2 wraps around when k < 2
+                    ++(std::abs(parabola(x(c)) / y(c) - 1) < 0.15 ? confirmed : refuted);
+            if (a > 0 && confirmed > 0 && refuted == 0) {
                 const double xv = 0.5 * (x0 + x1) - d01 / (2 * a);
-                const double yv = y1 + d01 * (xv - x1) + a * (xv - x0) * (xv - x1);
+                const double yv = parabola(xv);
                 if (xv > x0 && xv < x2 && yv > 0) {
                     pf = std::sqrt(xv);
                     pt = std::max(1 / std::sqrt(yv), pt);

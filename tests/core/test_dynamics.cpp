@@ -4,6 +4,7 @@
 #include "support/Designs.h"
 #include "support/StatusCompare.h"
 #include "analysis/Dynamics.hpp"
+#include "analysis/SteppedSineInternal.hpp"
 #include "analysis/Period.hpp"
 
 #include <QtTest>
@@ -156,6 +157,34 @@ private slots:
         QVERIFY(sampled < 0.8 * tp); // the grid really misses the peak
         QVERIFY(std::abs(*r.summary.peakTransmissibility / tp - 1) < 5e-3);
         QVERIFY(std::abs(*r.summary.peakFrequencyHz / (rp * fn) - 1) < 1e-3);
+    }
+
+    // A softening fold no sweep resolved: T falls from 7.28 to 2.34 between two grid points
+    // (the series-negative-stiffness samples). Three points alone look like a sharp resonance
+    // (a parabola through them peaks at 44); the fourth point refutes it, and the peak is the
+    // best sample.
+    void droppedFoldIsNoSharpPeak() {
+        FrfResult r;
+        r.method = FrfMethod::Time;
+        r.hasUp = true;
+        r.up.frequencyHz = {0.4207, 0.4321, 0.4437, 0.4557, 0.4680, 0.4806, 0.4936};
+        r.up.transmissibility = {6.3795, 6.735, 7.0555, 7.2763, 2.3435, 1.8754, 1.5784};
+        detail::summarize(r, {});
+        QVERIFY(r.summary.peakTransmissibility);
+        QCOMPARE(*r.summary.peakTransmissibility, 7.2763);
+        QCOMPARE(*r.summary.peakFrequencyHz, 0.4557);
+        // The same summary on a linear resonance's samples does interpolate (closed form).
+        constexpr double zeta = 0.02;
+        FrfResult l;
+        l.method = FrfMethod::Time;
+        l.hasUp = true;
+        for (const double f : {0.6, 0.75, 0.9, 0.97, 1.05, 1.2, 1.5}) {
+            l.up.frequencyHz.push_back(f);
+            l.up.transmissibility.push_back(closedForm(f, zeta));
+        }
+        detail::summarize(l, {});
+        const double rp = std::sqrt(std::sqrt(1 + 8 * zeta * zeta) - 1) / (2 * zeta);
+        QVERIFY(std::abs(*l.summary.peakTransmissibility / closedForm(rp, zeta) - 1) < 5e-3);
     }
 
     void duffingJumpMatchesHarmonicBalanceFold() {
