@@ -2,8 +2,9 @@
 // * A Carrella quasi-zero-stiffness isolator: 200 frequencies from 0.1 to 10 fn, up + down, ODE
 //   relative tolerance 1e-8; parallel (two threads) against serial.
 // * Every bundled example, up + down on its default grid, as `isolab frf example:NAME --method
-//   time --direction both` runs it (statics included); `exact` 1 is the path of before (the
-//   elements evaluated on every right-hand-side call, every transient integrated in full).
+//   time --direction both` runs it (statics included), and its harmonic-balance branch as
+//   `--method hb` runs it; `/exact` is the time domain's path of before (the elements evaluated
+//   on every right-hand-side call, every transient integrated in full).
 // * The base-excited Duffing isolator of tests/bench/duffing_scipy.py (120 frequencies, both
 //   directions): the peer of the scipy solve_ivp DOP853 script.
 #include "analysis/Dynamics.hpp"
@@ -11,7 +12,11 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
 #include <numbers>
 
 using namespace isolab;
@@ -67,22 +72,25 @@ void BM_CarrellaSteppedSine(benchmark::State& state) {
 }
 BENCHMARK(BM_CarrellaSteppedSine)->Arg(1)->Arg(0)->ArgName("parallel")->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 
-const char* const kExamples[] = {"driver-seat",         "negative-stiffness-vertical",
-                                 "anti-vibration-table", "series-negative-stiffness",
-                                 "horizontal-pendulum",  "horizontal-zero-length",
-                                 "lacoste",              "air-spring",
-                                 "euler-spring",         "carrella-qzs",
-                                 "machine-mount"};
+/// The bundled examples, from the folder they are bundled from (no list kept here).
+std::vector<std::string> exampleNames() {
+    std::vector<std::string> names;
+    for (const auto& e : std::filesystem::directory_iterator(ISOLAB_EXAMPLES_DIR))
+        if (e.path().extension() == ".isolab")
+            names.push_back(e.path().stem().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
 
-/// range(0): the example; range(1): 1 for the exact path of before.
-void BM_ExampleSteppedSine(benchmark::State& state) {
-    const char* name = kExamples[state.range(0)];
+/// `exact`: the path of before issue 17 (the elements evaluated on every right-hand-side call,
+/// every transient integrated in full).
+void exampleSteppedSine(benchmark::State& state, const std::string& name, bool exact) {
     state.SetLabel(name);
     const Model m = Model::build(
-        ProjectFile::read(QString(ISOLAB_EXAMPLES_DIR "/") + name + ".isolab").design);
+        ProjectFile::read(QString::fromStdString(ISOLAB_EXAMPLES_DIR "/" + name + ".isolab")).design);
     FrfOptions o;
     o.method = FrfMethod::Time;
-    o.approximateForce = o.shootingStart = state.range(1) == 0;
+    o.approximateForce = o.shootingStart = !exact;
     for (auto _ : state) {
         const StaticResult st = analyzeStatics(m);
         const FrfResult r = timeFrf(m, st, o);
@@ -91,20 +99,48 @@ void BM_ExampleSteppedSine(benchmark::State& state) {
         benchmark::DoNotOptimize(r);
     }
 }
-BENCHMARK(BM_ExampleSteppedSine)
-    ->ArgsProduct({benchmark::CreateDenseRange(0, 10, 1), {0}})
-    ->ArgNames({"example", "exact"})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime();
-// The path of before, on the slowest examples only (tens of seconds each): run with
-// --benchmark_filter=exact:1.
-BENCHMARK(BM_ExampleSteppedSine)
-    ->Args({8, 1})->Args({6, 1})->Args({3, 1})
-    ->ArgNames({"example", "exact"})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->Iterations(1);
+
+/// The harmonic-balance branch with the stability of every point, as `isolab frf example:NAME
+/// --method hb` computes it (statics included): the other half of the hb/time ratio.
+void exampleHarmonicBalance(benchmark::State& state, const std::string& name) {
+    state.SetLabel(name);
+    const Model m = Model::build(
+        ProjectFile::read(QString::fromStdString(ISOLAB_EXAMPLES_DIR "/" + name + ".isolab")).design);
+    FrfOptions o;
+    o.method = FrfMethod::HarmonicBalance;
+    std::size_t points = 0;
+    for (auto _ : state) {
+        const StaticResult st = analyzeStatics(m);
+        const FrfResult r = harmonicBalanceFrf(m, st, o);
+        if (r.status != Status::Ok)
+            state.SkipWithError(statusText(r.status));
+        points = r.up.frequencyHz.size();
+        benchmark::DoNotOptimize(r);
+    }
+    state.counters["points"] = static_cast<double>(points);
+}
+
+// BM_ExampleSteppedSine/NAME and BM_ExampleHarmonicBalance/NAME for every example; the path of
+// before on the slowest ones only (tens of seconds each): --benchmark_filter=exact.
+const bool kRegistered = [] {
+    for (const std::string& name : exampleNames()) {
+        benchmark::RegisterBenchmark(("BM_ExampleSteppedSine/" + name).c_str(), exampleSteppedSine,
+                                     name, false)
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime()
+            ->MeasureProcessCPUTime();
+        benchmark::RegisterBenchmark(("BM_ExampleHarmonicBalance/" + name).c_str(),
+                                     exampleHarmonicBalance, name)
+            ->Unit(benchmark::kMillisecond);
+        if (name == "euler-spring" || name == "lacoste" || name == "series-negative-stiffness")
+            benchmark::RegisterBenchmark(("BM_ExampleSteppedSine/" + name + "/exact").c_str(),
+                                         exampleSteppedSine, name, true)
+                ->Unit(benchmark::kMillisecond)
+                ->UseRealTime()
+                ->Iterations(1);
+    }
+    return true;
+}();
 
 /// The Duffing isolator of test_dynamics.cpp and duffing_scipy.py: 1 kg, fn = 1 Hz, k3 = 150 k1,
 /// ζ = 0.02, base amplitude 2 mm, 120 frequencies 0.6 … 1.8 Hz, up and down.
