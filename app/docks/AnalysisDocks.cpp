@@ -11,6 +11,7 @@
 #include "model/Model.hpp"
 
 #include <QDockWidget>
+#include <qcustomplot.h>
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QMainWindow>
@@ -190,13 +191,21 @@ void AnalysisDocks::showStatus(const QString& text, double fraction) {
 void AnalysisDocks::onCheap(const std::shared_ptr<const CheapResults>& r) {
     m_cheap = r;
     const Design& d = m_project->design();
+    // While a drag previews, every plot draws without antialiasing: that halves the raster
+    // cost of a replot, most of a mouse move's time. The release redraws them smooth.
+    if (m_project->isPreviewing() != m_roughPlots) {
+        m_roughPlots = m_project->isPreviewing();
+        for (QCustomPlot* p : m_window->findChildren<QCustomPlot*>())
+            p->setNotAntialiasedElements(m_roughPlots ? QCP::aeAll : QCP::aeNone);
+    }
     m_trans->setExcitation(d.excitation, d.payload.coordinate);
     m_linear.reset();
-    m_linearOriginal.reset();
     m_hasAdded = r->model && r->model->hasAdded();
     QString reason;
     if (!r->model) {
         reason = r->error;
+        m_linearOriginal.reset();
+        m_aloneDesign.reset();
     } else {
         FrfOptions o; // linear, the design's grid
         try {
@@ -205,17 +214,26 @@ void AnalysisDocks::onCheap(const std::shared_ptr<const CheapResults>& r) {
             else
                 reason = tr("combined: %1").arg(QString::fromStdString(r->statics.operatingPointReason));
             if (r->model->hasAdded()) {
+                // The original alone does not change while the added system is dragged.
                 Design alone = d;
                 alone.added.clear();
-                const Model m = Model::build(alone);
-                const StaticResult st = analyzeStatics(m);
-                if (st.operatingPoint)
-                    m_linearOriginal = linearFrf(m, st, o);
+                if (alone != m_aloneDesign) {
+                    m_aloneDesign.reset();
+                    m_linearOriginal.reset();
+                    const Model m = Model::build(alone);
+                    const StaticResult st = analyzeStatics(m);
+                    if (st.operatingPoint)
+                        m_linearOriginal = linearFrf(m, st, o);
+                    m_aloneDesign = alone; // (not when it threw: its reason is shown again)
+                }
             } else {
+                m_aloneDesign.reset();
                 m_linearOriginal = m_linear;
             }
         } catch (const std::exception& e) {
             reason = QString::fromUtf8(e.what());
+            m_linearOriginal.reset();
+            m_aloneDesign.reset();
         }
     }
     m_trans->setLinear(m_linearOriginal, m_linear, reason);

@@ -74,6 +74,8 @@ private:
 
     std::shared_ptr<const CheapResults> m_cheap;
     std::optional<FrfResult> m_linear, m_linearOriginal, m_hb;
+    std::optional<Design> m_aloneDesign; ///< the design m_linearOriginal is the original alone of
+    bool m_roughPlots = false;           ///< antialiasing off while a drag previews
     double m_hbMs = 0;
     std::shared_ptr<const TimeFrfRun> m_time;
     double m_freeMs = 0;
