@@ -18,6 +18,24 @@ double clenshaw(const std::vector<double>& c, double t) {
     return c[0] + t * b1 - b2;
 }
 
+/// Both series at once (c and d of one length): two independent recurrences in one loop run
+/// in about the time of one, as each alone waits on its own latency chain.
+void clenshaw2(const std::vector<double>& c, const std::vector<double>& d, double t, double& f,
+               double& df) {
+    double b1 = 0, b2 = 0, e1 = 0, e2 = 0;
+    const double tt = 2 * t;
+    for (std::size_t k = c.size() - 1; k >= 1; --k) {
+        const double b0 = c[k] + tt * b1 - b2;
+        const double e0 = d[k] + tt * e1 - e2;
+        b2 = b1;
+        b1 = b0;
+        e2 = e1;
+        e1 = e0;
+    }
+    f = c[0] + t * b1 - b2;
+    df = d[0] + t * e1 - e2;
+}
+
 } // namespace
 
 PiecewiseChebyshev::PiecewiseChebyshev(std::function<double(double)> f, double lo, double hi,
@@ -104,7 +122,8 @@ void PiecewiseChebyshev::fit(double a, double b, int depth) {
             d[static_cast<std::size_t>(k - 1)] =
                 d[static_cast<std::size_t>(k + 1)] + 2.0 * k * c[static_cast<std::size_t>(k)];
         d[0] *= 0.5;
-        d.resize(static_cast<std::size_t>(std::max(n - 1, 1)));
+        // n − 1 coefficients and a trailing zero: the length of c, for clenshaw2.
+        d.resize(static_cast<std::size_t>(n));
         for (double& v : d)
             v /= half;
         p.dc = std::move(d);
@@ -136,8 +155,7 @@ bool PiecewiseChebyshev::valueAndDerivative(double x, double& f, double& df) con
     if (p.exact)
         return false;
     const double t = std::clamp((2 * x - p.a - p.b) / (p.b - p.a), -1.0, 1.0);
-    f = clenshaw(p.c, t);
-    df = clenshaw(p.dc, t);
+    clenshaw2(p.c, p.dc, t, f, df);
     return true;
 }
 
