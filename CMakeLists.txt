@@ -22,6 +22,8 @@ target_compile_options(isolab_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshad
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(muparser REQUIRED)
+# NLopt (libnlopt-cxx-dev): the optimiser of `isolab optimize` (core/analysis/Optimize).
+find_package(NLopt 2.7 REQUIRED)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Svg Concurrent Test)
 # After Qt6: the Qt 6 build of QCustomPlot (never the Qt 5 libQCustomPlot, which aborts at start).
 find_package(QCustomPlotQt6 REQUIRED)

@@ -4,7 +4,7 @@ file(GLOB_RECURSE ISOLAB_CORE_SOURCES CONFIGURE_DEPENDS
 add_library(isolab_core STATIC ${ISOLAB_CORE_SOURCES})
 target_include_directories(isolab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(isolab_core PUBLIC Eigen3::Eigen Boost::headers muparser::muparser
-                      PRIVATE isolab_warnings)
+                      PRIVATE isolab_warnings NLopt::nlopt)
 # Eigen states in odeint: GCC 12 -Wuninitialized noise otherwise.
 target_compile_definitions(isolab_core PUBLIC EIGEN_INITIALIZE_MATRICES_BY_ZERO)
 set_target_properties(isolab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -13,6 +13,8 @@ PACKAGES=(
   libqcustomplot-dev libqcustomplot2.1-qt6
   # numerics
   libeigen3-dev libboost-dev libmuparser-dev
+  # optimisation (isolab optimize): NLopt's C++ API
+  libnlopt-cxx-dev
   # benchmarks
   libbenchmark-dev
   # looking at the GUI and the report as a user would, and report tests

@@ -24,6 +24,7 @@ constexpr std::array<StatusRow, kAllStatuses.size()> kRows{{
     {Status::NoStablePoint, "no_stable_point", "no value gives a stable operating point"},
     {Status::NoRandomExcitation, "no_random_excitation", "no random excitation"},
     {Status::BadAmplitude, "bad_amplitude", "the amplitude must be positive"},
+    {Status::Infeasible, "infeasible", "no point meets every constraint"},
 }};
 
 const StatusRow& row(Status s) {

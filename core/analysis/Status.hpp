@@ -25,13 +25,15 @@ enum class Status {
     NoStablePoint,      ///< a study found no stable value at all
     NoRandomExcitation, ///< comfort needs excitation.random
     BadAmplitude,       ///< an amplitude <= 0 was asked for
+    Infeasible,         ///< an optimisation found no point meeting every constraint
 };
 
 /// Every value, in declaration order (for round-trip tests and the help).
 inline constexpr std::array kAllStatuses{
     Status::Ok,          Status::Cancelled,        Status::Timeout,       Status::Escaped,
     Status::Unstable,    Status::NotConverged,     Status::Unbounded,     Status::Failed,
-    Status::Invalid,     Status::Indifferent,      Status::NoStablePoint, Status::NoRandomExcitation, Status::BadAmplitude};
+    Status::Invalid,     Status::Indifferent,      Status::NoStablePoint, Status::NoRandomExcitation, Status::BadAmplitude,
+    Status::Infeasible};
 
 /// The one spelling of a status in JSON and CLI output: snake_case ("ok", "not_converged").
 const char* statusText(Status s);

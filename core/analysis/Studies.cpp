@@ -43,27 +43,13 @@ const Equilibrium* nearestEquilibrium(const StaticResult& s, double q0) {
     return best;
 }
 
-/// Signed linear frequency: +fn where the operating point is stable, −√(|K|/A)/2π at the
-/// nearest equilibrium where it is not, so that a root search can cross the stability limit.
-/// NaN where the design cannot be built or has no equilibrium at all.
+/// signedFnHz at `path` = value; NaN where the design cannot be built.
 double signedFn(const Design& design, const std::string& path, double value) {
     Design d = design;
     try {
         setParameter(d, path, value);
         const Model m = Model::build(d);
-        const StaticResult s = analyzeStatics(m);
-        if (s.operatingPoint)
-            return s.operatingPoint->fnHz;
-        const Equilibrium* e = nearestEquilibrium(s, m.design().operatingPoint);
-        if (!e)
-            return kNaN;
-        const double w =
-            std::sqrt(std::abs(e->stiffness) / m.inertia(e->q)) / (2 * std::numbers::pi);
-        // Inside the neutral zone (|K| below 1e-9 of the scale, no higher derivative deciding)
-        // follow the sign of K itself, so the signed fn stays continuous through it.
-        if (e->neutral && e->stiffness > 0 && !m.internalInstability(e->q))
-            return w;
-        return -w;
+        return signedFnHz(m, analyzeStatics(m));
     } catch (const DesignError&) {
         return kNaN;
     }
@@ -86,6 +72,20 @@ ModeResult operatingAt(const Design& d) {
 }
 
 } // namespace
+
+double signedFnHz(const Model& m, const StaticResult& s) {
+    if (s.operatingPoint)
+        return s.operatingPoint->fnHz;
+    const Equilibrium* e = nearestEquilibrium(s, m.design().operatingPoint);
+    if (!e)
+        return kNaN;
+    const double w = std::sqrt(std::abs(e->stiffness) / m.inertia(e->q)) / (2 * std::numbers::pi);
+    // Inside the neutral zone (|K| below 1e-9 of the scale, no higher derivative deciding)
+    // follow the sign of K itself, so the signed fn stays continuous through it.
+    if (e->neutral && e->stiffness > 0 && !m.internalInstability(e->q))
+        return w;
+    return -w;
+}
 
 SweepResult sweepParameter(const Design& design, const std::string& path, double from, double to,
                            int steps, bool withFrf, const Progress& progress) {

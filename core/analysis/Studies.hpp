@@ -35,6 +35,11 @@ struct SweepResult {
 SweepResult sweepParameter(const Design& design, const std::string& path, double from, double to,
                            int steps, bool withFrf = false, const Progress& progress = {});
 
+/// Signed linear frequency: +fn where the operating point is stable, −√(|K|/A)/2π at the
+/// equilibrium nearest the design's operating point where it is not, so that a root search
+/// or an optimiser can cross the stability limit. NaN when there is no equilibrium at all.
+double signedFnHz(const Model& model, const StaticResult& statics);
+
 struct SolveResult {
     bool ok = false;
     double value = 0;
