@@ -23,6 +23,8 @@ const QList<Command>& commands() {
          "the parameter value that gives a target natural frequency", runSolve},
         {"load-sensitivity", "FILE", loadSensitivityOptions,
          "fn against payload mass, for each re-centring mode", runLoadSensitivity},
+        {"optimize", "FILE", optimizeOptions,
+         "the parameter values that minimise an objective subject to constraints", runOptimize},
         {"report", "FILE", reportOptions, "vector PDF design report", runReportCommand},
         {"comfort", "FILE", comfortOptions,
          "ride comfort (ISO 2631-1 a_w, SEAT, VDV) and VC criteria under random excitation",
@@ -48,11 +50,13 @@ QString synopsis(const Command& c) {
         const OptionSpec& o = specs[i];
         if (o.required) {
             words << usage(o);
+            if (o.repeatable)
+                words << "[" + o.name + " …]";
         } else if (o.name == "--json" && i + 1 < specs.size() && specs[i + 1].name == "--csv") {
             words << "[" + usage(o) + " | " + usage(specs[i + 1]) + "]"; // exclusive outputs
             ++i;
         } else {
-            words << "[" + usage(o) + "]";
+            words << "[" + usage(o) + (o.repeatable ? " …]" : "]");
         }
     }
     return words.join(' ');

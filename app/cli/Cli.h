@@ -18,13 +18,15 @@ struct Io {
 
 /// One option of a sub-command, as parsed and as `--help` shows it.
 struct OptionSpec {
-    OptionSpec(QString name_, QString valueName_, QString help_, bool required_ = false)
+    OptionSpec(QString name_, QString valueName_, QString help_, bool required_ = false,
+               bool repeatable_ = false)
         : name(std::move(name_)), valueName(std::move(valueName_)), help(std::move(help_)),
-          required(required_) {}
+          required(required_), repeatable(repeatable_) {}
     QString name;      ///< "--json"
     QString valueName; ///< "" for a flag, else e.g. "OUT"
     QString help;
     bool required = false; ///< the command cannot run without it
+    bool repeatable = false; ///< may be given more than once (Options::values)
 };
 
 struct Command {

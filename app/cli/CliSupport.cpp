@@ -31,7 +31,7 @@ Options::Options(const QString& command, const QStringList& args, const QList<Op
             if (!spec)
                 throw usageError(QStringLiteral("unknown option %1 (see isolab %2 --help)")
                                      .arg(name, command));
-            if (m_values.contains(name))
+            if (m_values.contains(name) && !spec->repeatable)
                 throw usageError(QStringLiteral("%1 given twice").arg(name));
             if (spec->valueName.isEmpty()) {
                 if (hasInline)
@@ -45,6 +45,7 @@ Options::Options(const QString& command, const QStringList& args, const QList<Op
                         QStringLiteral("%1 needs a value (%2)").arg(name, spec->valueName));
                 m_values.insert(name, args[++i]);
             }
+            m_all[name] << m_values.value(name);
             continue;
         }
         if (wantsFile && m_file.isEmpty()) {

@@ -52,6 +52,8 @@ public:
     QString value(const QString& name, const QString& fallback = {}) const {
         return m_values.value(name, fallback);
     }
+    /// Every value of a repeatable option, in the order given (empty when absent).
+    QStringList values(const QString& name) const { return m_all.value(name); }
     /// A required option's value.
     QString required(const QString& name) const;
     /// A finite number (throws usage error naming the option).
@@ -67,6 +69,7 @@ private:
     QString m_command;
     QString m_file;
     QMap<QString, QString> m_values;
+    QMap<QString, QStringList> m_all;
 };
 
 /// The output options of a command that prints `what`: --json, and --csv OUT unless `csv` is
