@@ -103,7 +103,9 @@ public:
                : std::isfinite(sf) ? 1e-3 + std::max(0.0, -sf)
                                    : 1e3;
         for (std::size_t i = 0; i < e.constraints.size(); ++i)
-            g[i + 1] = e.constraints[i].scaled - m_problem.constraintTolerance;
+            // Aim a tolerance inside the limit, so that COBYLA's last small miss still lands
+            // on the satisfied side.
+            g[i + 1] = e.constraints[i].scaled + m_problem.constraintTolerance;
     }
 
     /// One COBYLA run from x0 with at most `budget` evaluations; the NLopt result.

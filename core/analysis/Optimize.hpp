@@ -142,6 +142,14 @@ struct OptimizeResult {
 OptimizeResult optimizeDesign(const Design& design, const OptimizeProblem& problem,
                               const Progress& progress = {});
 
+/// One optimisation as run: the design it started from, the problem and the result (what the
+/// GUI keeps for Apply and the report's optimisation section).
+struct OptimisationRun {
+    Design start;
+    OptimizeProblem problem;
+    OptimizeResult result;
+};
+
 /// `design` with the result's values set at the problem's paths.
 Design applyOptimum(const Design& design, const OptimizeProblem& problem,
                     const OptimizeResult& result);
