@@ -18,6 +18,8 @@
 #include "Units.h"
 #include "docks/AnalysisDocks.h"
 #include "docks/ComfortDock.h"
+#include "docks/OptimisePanel.h"
+#include "docks/StudiesDock.h"
 #include "docks/DesignTreeDock.h"
 #include "docks/ParameterDock.h"
 #include "model/ElementDefaults.hpp"
@@ -122,6 +124,9 @@ void MainWindow::buildDocks() {
     // Comfort & criteria: one more tab beside them.
     auto* comfort = new ComfortDock(this, m_project, m_runner);
     tabifyDockWidget(m_analysis->docks().last(), comfort->dock());
+    // Design studies (optimisation): one more tab.
+    m_studies = new StudiesDock(this, m_project);
+    tabifyDockWidget(comfort->dock(), m_studies->dock());
     // The transmissibility is what a new window shows first, not the last tab added.
     m_analysis->docks().first()->raise();
     PlotExport::installContextMenu(m_editor->plot(), QStringLiteral("potentials"));
@@ -180,7 +185,7 @@ void MainWindow::buildActions() {
         const QString name = m_project->isUntitled() ? m_project->displayName()
                                                      : m_project->filePath();
         exportReportInteractive(this, m_project->committedDesign(), name,
-                                m_project->displayName());
+                                m_project->displayName(), m_studies->optimise()->lastRun());
     })->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_P));
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);

@@ -19,6 +19,7 @@ class FnAmplitudeView;
 class DesignTreeDock;
 class ParameterDock;
 class AnalysisDocks;
+class StudiesDock;
 struct CheapResults;
 
 class MainWindow : public QMainWindow {
@@ -38,6 +39,7 @@ public:
     AnalysisRunner* runner() const { return m_runner; }
     Autosave* autosave() const { return m_autosave; }
     AnalysisDocks* analysisDocks() const { return m_analysis; }
+    StudiesDock* studiesDock() const { return m_studies; }
 
     /// Opens a file or "example:NAME"; shows an error box (or returns false quietly in tests).
     bool openFile(const QString& pathOrExample, bool quiet = false);
@@ -78,6 +80,7 @@ private:
     DesignTreeDock* m_tree;
     ParameterDock* m_params;
     AnalysisDocks* m_analysis = nullptr;
+    StudiesDock* m_studies = nullptr;
     QMenu* m_recentMenu = nullptr;
     QMenu* m_viewMenu = nullptr;
     QLabel* m_statusFn = nullptr;
