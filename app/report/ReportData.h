@@ -4,6 +4,7 @@
 // original system alone. Pure computation (no widgets): may run on a worker thread.
 #include "AnalysisRunner.h"
 #include "analysis/Comfort.hpp"
+#include "analysis/Optimize.hpp"
 #include "analysis/Dynamics.hpp"
 #include "numerics/Progress.hpp"
 
@@ -28,6 +29,8 @@ struct ReportOptions {
     QString fileName;
     /// Shown in the title block; invalid: the current date and time.
     QDateTime date;
+    /// An optimisation run in the session: the report gets its section (report/ReportOptimise).
+    std::optional<OptimisationRun> optimisation;
 };
 
 /// One column of the results table: the combined design, or its original system alone.

@@ -39,7 +39,8 @@ QString pdfName(const QString& suggested) {
 } // namespace
 
 QString exportReportInteractive(QWidget* parent, const Design& design,
-                                const QString& suggestedName, const QString& sourceName) {
+                                const QString& suggestedName, const QString& sourceName,
+                                const std::optional<OptimisationRun>& optimisation) {
     QString path = QFileDialog::getSaveFileName(parent, QObject::tr("Export Report"),
                                                 pdfName(suggestedName),
                                                 QObject::tr("PDF documents (*.pdf)"));
@@ -50,6 +51,7 @@ QString exportReportInteractive(QWidget* parent, const Design& design,
 
     ReportOptions options;
     options.fileName = sourceName.isEmpty() ? suggestedName : sourceName;
+    options.optimisation = optimisation;
 
     QProgressDialog dialog(QObject::tr("Computing the report…"), QObject::tr("Cancel"), 0, 1000,
                            parent);

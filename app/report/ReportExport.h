@@ -1,6 +1,7 @@
 #pragma once
 // File → Export Report: asks for the PDF's name, computes on a worker thread behind a progress
 // dialog (cancellable), writes the PDF on the GUI thread and offers to open it.
+#include "analysis/Optimize.hpp"
 #include "model/Design.hpp"
 
 #include <QString>
@@ -11,8 +12,10 @@ namespace isolab {
 
 /// `suggestedName`: the project's file name (".isolab" becomes ".pdf") or a title; `sourceName`
 /// is shown in the report's title block (empty: the suggested name). Returns the PDF written,
-/// or an empty string when cancelled or failed (the user has been told why).
+/// or an empty string when cancelled or failed (the user has been told why). `optimisation`:
+/// the session's last optimisation, reported in its own section.
 QString exportReportInteractive(QWidget* parent, const Design& design,
-                                const QString& suggestedName, const QString& sourceName = {});
+                                const QString& suggestedName, const QString& sourceName = {},
+                                const std::optional<OptimisationRun>& optimisation = {});
 
 } // namespace isolab

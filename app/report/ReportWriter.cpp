@@ -2,6 +2,7 @@
 
 #include "report/ReportComfort.h"
 #include "report/ReportFigures.h"
+#include "report/ReportOptimise.h"
 #include "report/ReportTables.h"
 
 #include <QAbstractTextDocumentLayout>
@@ -227,6 +228,8 @@ bool ReportWriter::write(const QString& pdfPath, QString* error) {
         flow.addHtml(n, mm(3));
     if (m_data.comfort)
         flow.addTable(report::comfortTable(m_data, section++), mm(6));
+    if (m_data.options.optimisation)
+        flow.addTable(report::optimisationTable(m_data, section++), mm(6));
 
     const int figW = qRound(content.width());
     // 88 mm: the first figure with its heading and caption fits under the results and
