@@ -18,9 +18,9 @@ namespace isolab {
 /// How one parameter scatters about its design value.
 struct Distribution {
     enum class Kind {
-        Normal,          ///< normal, standard deviation `a` × the design value (normal:SD%)
+        Normal,          ///< normal, standard deviation a % of the design value (normal:SD%)
         Uniform,         ///< uniform on the absolute interval [a, b] (uniform:LO:HI)
-        UniformRelative, ///< uniform on design value × (1 ± a) (uniform:±P%)
+        UniformRelative, ///< uniform on design value × (1 ± a/100) (uniform:±P%)
     };
     Kind kind = Kind::Normal;
     double a = 0, b = 0;
@@ -79,10 +79,10 @@ struct FigureStats {
 
 /// The summary of SPEC §1.7.
 struct ToleranceSummary {
-    std::int64_t count = 0;        ///< samples summarised
-    std::int64_t stableCount = 0;  ///< with a stable operating point
-    std::int64_t failedCount = 0;  ///< whose design could not be built
-    double stableFraction = 0;     ///< stableCount / count (0 when count is 0)
+    std::int64_t count = 0;       ///< samples summarised
+    std::int64_t stableCount = 0; ///< with a stable operating point
+    std::int64_t failedCount = 0; ///< whose design could not be built
+    double stableFraction = 0;    ///< stableCount / count (0 when count is 0)
     FigureStats fnHz, peakT;
     /// The worst samples, at most kWorstCount: first those without a stable operating point
     /// (index order), then the stable ones by descending peak_t (descending fn_hz when no
@@ -96,6 +96,14 @@ struct ToleranceResult {
     std::vector<ToleranceSample> samples; ///< this shard's samples, index order
     Status status = Status::Ok;           ///< Ok or Cancelled (samples then partial)
     std::string reason;
+};
+
+/// A finished study as the GUI and the report keep it: what was run and what came out.
+struct ToleranceStudy {
+    ToleranceOptions options;
+    std::vector<ToleranceSample> samples; ///< index order
+    ToleranceSummary summary;
+    Status status = Status::Ok; ///< Cancelled: `samples` holds those done
 };
 
 /// The uniform double in (0, 1) of draw `k` of sample `i`: a SplitMix64 hash of
