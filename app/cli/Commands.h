@@ -15,6 +15,8 @@ int runValidate(const QStringList& args, Io& io);
 int runExamples(const QStringList& args, Io& io);
 int runElements(const QStringList& args, Io& io);
 int runComfort(const QStringList& args, Io& io);
+int runTolerance(const QStringList& args, Io& io);
+int runMerge(const QStringList& args, Io& io);
 
 // The options each command declares (its --help and the synopsis of isolab --help).
 QList<OptionSpec> analyzeOptions();
@@ -27,5 +29,7 @@ QList<OptionSpec> validateOptions();
 QList<OptionSpec> examplesOptions();
 QList<OptionSpec> elementsOptions();
 QList<OptionSpec> comfortOptions();
+QList<OptionSpec> toleranceOptions();
+QList<OptionSpec> mergeOptions();
 
 } // namespace isolab::cli
