@@ -5,6 +5,7 @@
 #include "AnalysisRunner.h"
 #include "analysis/Comfort.hpp"
 #include "analysis/Dynamics.hpp"
+#include "analysis/Tolerance.hpp"
 #include "numerics/Progress.hpp"
 
 #include <QDateTime>
@@ -28,6 +29,8 @@ struct ReportOptions {
     QString fileName;
     /// Shown in the title block; invalid: the current date and time.
     QDateTime date;
+    /// A tolerance study run in the session: its section and histograms (report/ReportTolerance).
+    std::optional<ToleranceStudy> tolerance;
 };
 
 /// One column of the results table: the combined design, or its original system alone.

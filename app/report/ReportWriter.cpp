@@ -1,6 +1,7 @@
 #include "report/ReportWriter.h"
 
 #include "report/ReportComfort.h"
+#include "report/ReportTolerance.h"
 #include "report/ReportFigures.h"
 #include "report/ReportTables.h"
 
@@ -227,6 +228,8 @@ bool ReportWriter::write(const QString& pdfPath, QString* error) {
         flow.addHtml(n, mm(3));
     if (m_data.comfort)
         flow.addTable(report::comfortTable(m_data, section++), mm(6));
+    if (m_data.options.tolerance)
+        flow.addTable(report::toleranceTable(m_data, section++), mm(6));
 
     const int figW = qRound(content.width());
     // 88 mm: the first figure with its heading and caption fits under the results and
@@ -234,6 +237,7 @@ bool ReportWriter::write(const QString& pdfPath, QString* error) {
     const int figH = qRound(mm(88));
     std::vector<report::Figure> figures = report::buildFigures(m_data, figW, figH);
     report::appendComfortFigures(figures, m_data, figW, figH);
+    report::appendToleranceFigures(figures, m_data, figW, figH);
     if (!figures.empty()) {
         // The figures follow the tables on the same page when there is room (a page break here
         // left a page holding a short table alone); the heading stays with the first figure.
