@@ -16,6 +16,8 @@ int runExamples(const QStringList& args, Io& io);
 int runElements(const QStringList& args, Io& io);
 int runComfort(const QStringList& args, Io& io);
 int runOptimize(const QStringList& args, Io& io);
+int runTolerance(const QStringList& args, Io& io);
+int runMerge(const QStringList& args, Io& io);
 
 // The options each command declares (its --help and the synopsis of isolab --help).
 QList<OptionSpec> analyzeOptions();
@@ -29,5 +31,7 @@ QList<OptionSpec> examplesOptions();
 QList<OptionSpec> elementsOptions();
 QList<OptionSpec> comfortOptions();
 QList<OptionSpec> optimizeOptions();
+QList<OptionSpec> toleranceOptions();
+QList<OptionSpec> mergeOptions();
 
 } // namespace isolab::cli

@@ -6,6 +6,7 @@
 #include "analysis/Comfort.hpp"
 #include "analysis/Optimize.hpp"
 #include "analysis/Dynamics.hpp"
+#include "analysis/Tolerance.hpp"
 #include "numerics/Progress.hpp"
 
 #include <QDateTime>
@@ -31,6 +32,8 @@ struct ReportOptions {
     QDateTime date;
     /// An optimisation run in the session: the report gets its section (report/ReportOptimise).
     std::optional<OptimisationRun> optimisation;
+    /// A tolerance study run in the session: its section and histograms (report/ReportTolerance).
+    std::optional<ToleranceStudy> tolerance;
 };
 
 /// One column of the results table: the combined design, or its original system alone.
