@@ -20,6 +20,7 @@
 #include "docks/ComfortDock.h"
 #include "docks/OptimisePanel.h"
 #include "docks/StudiesDock.h"
+#include "docks/TolerancePanel.h"
 #include "docks/DesignTreeDock.h"
 #include "docks/ParameterDock.h"
 #include "model/ElementDefaults.hpp"
@@ -127,6 +128,11 @@ void MainWindow::buildDocks() {
     // Design studies (optimisation): one more tab.
     m_studies = new StudiesDock(this, m_project);
     tabifyDockWidget(comfort->dock(), m_studies->dock());
+    connect(m_studies, &StudiesDock::openDesignRequested, this,
+            [this](const Design& d, const QString&) {
+                if (maybeSave())
+                    m_project->reset(d);
+            });
     // The transmissibility is what a new window shows first, not the last tab added.
     m_analysis->docks().first()->raise();
     PlotExport::installContextMenu(m_editor->plot(), QStringLiteral("potentials"));
@@ -185,7 +191,8 @@ void MainWindow::buildActions() {
         const QString name = m_project->isUntitled() ? m_project->displayName()
                                                      : m_project->filePath();
         exportReportInteractive(this, m_project->committedDesign(), name,
-                                m_project->displayName(), m_studies->optimise()->lastRun());
+                                m_project->displayName(), m_studies->optimise()->lastRun(),
+                                m_studies->tolerance()->lastStudy());
     })->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_P));
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);

@@ -1,6 +1,8 @@
 #include "docks/StudiesDock.h"
 
+#include "Project.h"
 #include "docks/OptimisePanel.h"
+#include "docks/TolerancePanel.h"
 
 #include <QDockWidget>
 #include <QMainWindow>
@@ -16,6 +18,16 @@ StudiesDock::StudiesDock(QMainWindow* window, Project* project) : QObject(window
     m_tabs->setDocumentMode(true);
     m_optimise = new OptimisePanel(project);
     addPage(m_optimise, tr("Optimise"));
+    m_tolerance = new TolerancePanel;
+    addPage(m_tolerance, tr("Tolerance"));
+    // The tolerance page samples the committed design (not a drag's preview).
+    m_tolerance->setDesign(project->committedDesign());
+    connect(project, &Project::designChanged, m_tolerance, [this, project] {
+        if (!project->isPreviewing())
+            m_tolerance->setDesign(project->committedDesign());
+    });
+    connect(m_tolerance, &TolerancePanel::openDesignRequested, this,
+            &StudiesDock::openDesignRequested);
     m_dock->setWidget(m_tabs);
     window->addDockWidget(Qt::BottomDockWidgetArea, m_dock);
 }

@@ -40,7 +40,8 @@ QString pdfName(const QString& suggested) {
 
 QString exportReportInteractive(QWidget* parent, const Design& design,
                                 const QString& suggestedName, const QString& sourceName,
-                                const std::optional<OptimisationRun>& optimisation) {
+                                const std::optional<OptimisationRun>& optimisation,
+                                const std::optional<ToleranceStudy>& tolerance) {
     QString path = QFileDialog::getSaveFileName(parent, QObject::tr("Export Report"),
                                                 pdfName(suggestedName),
                                                 QObject::tr("PDF documents (*.pdf)"));
@@ -52,6 +53,7 @@ QString exportReportInteractive(QWidget* parent, const Design& design,
     ReportOptions options;
     options.fileName = sourceName.isEmpty() ? suggestedName : sourceName;
     options.optimisation = optimisation;
+    options.tolerance = tolerance;
 
     QProgressDialog dialog(QObject::tr("Computing the report…"), QObject::tr("Cancel"), 0, 1000,
                            parent);

@@ -19,6 +19,7 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QTabBar>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QUndoStack>
 #include <QtTest>
@@ -73,6 +74,10 @@ private slots:
         StudiesDock* sd = w.studiesDock();
         QVERIFY(sd);
         QTRY_VERIFY(sd->dock()->isVisible());
+        // Two pages: Optimise (shown first) and Tolerance.
+        QCOMPARE(sd->tabs()->count(), 2);
+        QCOMPARE(sd->tabs()->tabText(0), QString("Optimise"));
+        QCOMPARE(sd->tabs()->tabText(1), QString("Tolerance"));
         OptimisePanel* op = sd->optimise();
         QTRY_VERIFY(op->isVisible());
         QVERIFY(!op->runButton()->isEnabled()); // nothing to vary yet
