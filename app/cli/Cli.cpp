@@ -23,10 +23,17 @@ const QList<Command>& commands() {
          "the parameter value that gives a target natural frequency", runSolve},
         {"load-sensitivity", "FILE", loadSensitivityOptions,
          "fn against payload mass, for each re-centring mode", runLoadSensitivity},
+        {"optimize", "FILE", optimizeOptions,
+         "the parameter values that minimise an objective subject to constraints", runOptimize},
         {"report", "FILE", reportOptions, "vector PDF design report", runReportCommand},
         {"comfort", "FILE", comfortOptions,
          "ride comfort (ISO 2631-1 a_w, SEAT, VDV) and VC criteria under random excitation",
          runComfort},
+        {"tolerance", "FILE", toleranceOptions,
+         "Monte Carlo over manufacturing tolerances: stable fraction, fn and peak T spread",
+         runTolerance},
+        {"merge", "F1.jsonl F2.jsonl …", mergeOptions,
+         "combine the --out files of tolerance shards into one summary", runMerge},
         {"validate", "FILE", validateOptions, "check a project file; prints ok or every problem",
          runValidate},
         {"examples", "", examplesOptions, "list the bundled examples", runExamples},
@@ -48,11 +55,13 @@ QString synopsis(const Command& c) {
         const OptionSpec& o = specs[i];
         if (o.required) {
             words << usage(o);
+            if (o.repeatable)
+                words << "[" + o.name + " …]";
         } else if (o.name == "--json" && i + 1 < specs.size() && specs[i + 1].name == "--csv") {
             words << "[" + usage(o) + " | " + usage(specs[i + 1]) + "]"; // exclusive outputs
             ++i;
         } else {
-            words << "[" + usage(o) + "]";
+            words << "[" + usage(o) + (o.repeatable ? " …]" : "]");
         }
     }
     return words.join(' ');

@@ -15,6 +15,9 @@ int runValidate(const QStringList& args, Io& io);
 int runExamples(const QStringList& args, Io& io);
 int runElements(const QStringList& args, Io& io);
 int runComfort(const QStringList& args, Io& io);
+int runOptimize(const QStringList& args, Io& io);
+int runTolerance(const QStringList& args, Io& io);
+int runMerge(const QStringList& args, Io& io);
 
 // The options each command declares (its --help and the synopsis of isolab --help).
 QList<OptionSpec> analyzeOptions();
@@ -27,5 +30,8 @@ QList<OptionSpec> validateOptions();
 QList<OptionSpec> examplesOptions();
 QList<OptionSpec> elementsOptions();
 QList<OptionSpec> comfortOptions();
+QList<OptionSpec> optimizeOptions();
+QList<OptionSpec> toleranceOptions();
+QList<OptionSpec> mergeOptions();
 
 } // namespace isolab::cli

@@ -4,7 +4,9 @@
 // original system alone. Pure computation (no widgets): may run on a worker thread.
 #include "AnalysisRunner.h"
 #include "analysis/Comfort.hpp"
+#include "analysis/Optimize.hpp"
 #include "analysis/Dynamics.hpp"
+#include "analysis/Tolerance.hpp"
 #include "numerics/Progress.hpp"
 
 #include <QDateTime>
@@ -28,6 +30,10 @@ struct ReportOptions {
     QString fileName;
     /// Shown in the title block; invalid: the current date and time.
     QDateTime date;
+    /// An optimisation run in the session: the report gets its section (report/ReportOptimise).
+    std::optional<OptimisationRun> optimisation;
+    /// A tolerance study run in the session: its section and histograms (report/ReportTolerance).
+    std::optional<ToleranceStudy> tolerance;
 };
 
 /// One column of the results table: the combined design, or its original system alone.
