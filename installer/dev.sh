@@ -13,6 +13,12 @@
 #                                 600) of seeded random events on the offscreen main window;
 #                                 ISOLAB_MONKEY_SEED picks the seed (default: from the clock,
 #                                 printed). With ISOLAB_MONKEY_ASAN=1 it runs in build-asan/.
+# Large studies (issue 22):
+#   installer/dev.sh cluster-test [SHARDS…]  as root: start a single-node Slurm cluster on
+#                                 loopback, run a 400-sample tolerance study of carrella-qzs
+#                                 with installer/slurm/submit.sh for each SHARDS (default 1 2 8),
+#                                 print the run times, check each summary against the
+#                                 unsharded run; ISOLAB_CLUSTER_SAMPLES changes the 400
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/.." && pwd)"
@@ -89,8 +95,16 @@ case "$cmd" in
     QT_QPA_PLATFORM=offscreen ISOLAB_MONKEY_SECONDS="$secs" ISOLAB_MONKEY_SEED="$seed" \
       "$mbuild/tests/app_test_monkey" monkey
     ;;
+  cluster-test)
+    bash "$here/setup.sh"
+    cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+    cmake --build "$build" --parallel "$(nproc)" --target isolab
+    [ $# -gt 0 ] || set -- 1 2 8
+    bash "$root/tests/installer/test_slurm.sh" "$build/app/isolab" "$root" \
+      "${ISOLAB_CLUSTER_SAMPLES:-400}" "$@"
+    ;;
   *)
-    echo "usage: installer/dev.sh run [FILE] | test | sanitize | fuzz [SECONDS] | monkey [SECONDS]" >&2
+    echo "usage: installer/dev.sh run [FILE] | test | sanitize | fuzz [SECONDS] | monkey [SECONDS] | cluster-test [SHARDS…]" >&2
     exit 2
     ;;
 esac

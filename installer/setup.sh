@@ -23,6 +23,8 @@ PACKAGES=(
   dpkg-dev desktop-file-utils appstream shared-mime-info librsvg2-bin
   # checking the package as Debian would (lintian) and its man page (man-db)
   lintian man-db
+  # large tolerance studies: GNU parallel, and the single-node Slurm cluster of the tests
+  parallel munge slurmctld slurmd slurm-client
 )
 # `setup.sh fuzz` (installer/dev.sh fuzz): clang and its libFuzzer/ASan/UBSan runtime too.
 if [ "${1:-}" = "fuzz" ]; then

@@ -33,6 +33,18 @@ add_test(NAME installer_package
                  ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION} ${CMAKE_CPACK_COMMAND})
 set_tests_properties(installer_package PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+# Large studies on the schedulers engineers already have (issue 22): 4 tolerance shards through
+# GNU parallel merge to the unsharded summary, a failed shard resumes; a real single-node Slurm
+# cluster (munged, slurmctld -D, slurmd -D started by the test as root on loopback, stopped by
+# their pids) runs installer/slurm/submit.sh. Both fail loudly when they cannot run.
+add_test(NAME installer_parallel
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installer/test_parallel.sh $<TARGET_FILE:isolab>)
+set_tests_properties(installer_parallel PROPERTIES TIMEOUT 300)
+add_test(NAME installer_slurm
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installer/test_slurm.sh $<TARGET_FILE:isolab>
+                 ${PROJECT_SOURCE_DIR} 40 4)
+set_tests_properties(installer_slurm PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+
 # Real X events (issue 13): a QtTest binary run by run_x11.sh on its own Xvfb with openbox, the
 # mouse and keyboard driven from outside with xdotool (installer/setup.sh installs all three).
 add_executable(gui-x11_x11_events ${CMAKE_CURRENT_SOURCE_DIR}/gui-x11/x11_events.cpp)
