@@ -115,23 +115,32 @@ ToleranceSample evaluate(const Design& design, const ToleranceOptions& options,
         }
         s.stable = true;
         s.fnHz = finite(st.operatingPoint->fnHz);
+        // A figure that fails leaves the sample stable with its fn, and says why.
         if (options.metrics.harmonicBalance) {
-            FrfOptions fo;
-            fo.method = FrfMethod::HarmonicBalance;
-            fo.harmonics = m.design().excitation.harmonics;
-            const FrfResult f = harmonicBalanceFrf(m, st, fo);
-            s.peakT = finite(f.summary.peakTransmissibility);
-            s.jumpDownHz = finite(f.summary.jumpDownHz);
-            if (f.status != Status::Ok)
-                addReason(s.reason, std::string("harmonic balance: ") + statusText(f.status) +
-                                        (f.reason.empty() ? "" : ": " + f.reason));
+            try {
+                FrfOptions fo;
+                fo.method = FrfMethod::HarmonicBalance;
+                fo.harmonics = m.design().excitation.harmonics;
+                const FrfResult f = harmonicBalanceFrf(m, st, fo);
+                s.peakT = finite(f.summary.peakTransmissibility);
+                s.jumpDownHz = finite(f.summary.jumpDownHz);
+                if (f.status != Status::Ok)
+                    addReason(s.reason, std::string("harmonic balance: ") + statusText(f.status) +
+                                            (f.reason.empty() ? "" : ": " + f.reason));
+            } catch (const std::exception& e) {
+                addReason(s.reason, std::string("harmonic balance failed: ") + e.what());
+            }
         }
         if (options.metrics.seat && m.design().excitation.random) {
-            const ComfortResult c = linearComfort(m, st, defaultWeighting(m.design()));
-            if (c.status == Status::Ok)
-                s.seatPercent = finite(c.seatPercent);
-            else
-                addReason(s.reason, "comfort: " + c.reason);
+            try {
+                const ComfortResult c = linearComfort(m, st, defaultWeighting(m.design()));
+                if (c.status == Status::Ok)
+                    s.seatPercent = finite(c.seatPercent);
+                else
+                    addReason(s.reason, "comfort: " + c.reason);
+            } catch (const std::exception& e) {
+                addReason(s.reason, std::string("comfort failed: ") + e.what());
+            }
         }
     } catch (const DesignError& e) {
         s.built = false;

@@ -1,9 +1,11 @@
 // Tolerance Monte Carlo (SPEC §1.7): distributions, the (seed, i) stream against the normal CDF,
 // shards and threads that change nothing, and the stable fraction of a design on the edge of
 // stability against Φ((k − kc)/σ).
+#include "analysis/Dynamics.hpp"
 #include "analysis/Statics.hpp"
 #include "analysis/Tolerance.hpp"
 #include "model/Catalogue.hpp"
+#include "model/Model.hpp"
 #include "model/ParamPath.hpp"
 #include "support/Designs.h"
 
@@ -289,15 +291,39 @@ private slots:
     }
 
     void harmonicBalance_givesPeakAndJump() {
-        // driver seat with damping: every stable sample has a peak T above 1.
-        const Design d = test::driverSeat(2000, 60);
+        // Carrella's QZS isolator (the bundled carrella-qzs): a hardening Duffing well with a
+        // jump; every stable sample has a peak T above 1.
+        Design d;
+        d.payload.mass = 20;
+        d.viscousDamping = 10;
+        ElementData kv = defaultElement("linear_spring");
+        kv.numbers["stiffness"] = 10000;
+        kv.balance = {"preload"};
+        d.original.push_back(kv);
+        ElementData ko = defaultElement("oblique_springs");
+        ko.numbers = {{"count", 2}, {"stiffness", 4950}, {"free_length", 0.1}, {"span", 0.05}};
+        d.added.push_back(ko);
+        d.range = {-0.05, 0.05};
+        d.excitation.amplitude = 0.001;
+        d.excitation.fMin = 0.05;
+        d.excitation.fMax = 20;
         ToleranceOptions o;
-        o.vary = {{"added[0].stiffness", parseDistribution("normal:2%")}};
+        o.vary = {{"added[0].stiffness", parseDistribution("uniform:4800:4940")}}; // K(0) > 0
         o.samples = 3;
         const ToleranceResult r = runTolerance(d, o);
         for (const auto& s : r.samples) {
             QVERIFY(s.stable);
             QVERIFY2(s.peakT && *s.peakT > 1, s.reason.c_str());
+            // The branch `isolab frf --method hb` traces for that sample's design.
+            const Model m = Model::build(toleranceDesign(d, o, s.index));
+            const StaticResult st = analyzeStatics(m);
+            FrfOptions fo;
+            fo.method = FrfMethod::HarmonicBalance;
+            const FrfResult f = harmonicBalanceFrf(m, st, fo);
+            QCOMPARE(*s.peakT, *f.summary.peakTransmissibility);
+            QVERIFY(s.jumpDownHz && f.summary.jumpDownHz);
+            QCOMPARE(*s.jumpDownHz, *f.summary.jumpDownHz);
+            QCOMPARE(*s.fnHz, st.operatingPoint->fnHz);
         }
         const ToleranceSummary sum = summarizeTolerance(r.samples);
         QCOMPARE(sum.peakT.count, std::int64_t(3));
