@@ -103,6 +103,9 @@ TolerancePanel::TolerancePanel(QWidget* parent) : QWidget(parent) {
     m_status = new QLabel(tr("Add the parameters that scatter, then Run."), this);
     m_status->setObjectName(QStringLiteral("toleranceStatus"));
     m_status->setWordWrap(true);
+    // Two lines at least: the plots below give way, not the sentence.
+    m_status->setMinimumHeight(2 * m_status->fontMetrics().lineSpacing() + 4);
+    m_status->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Minimum);
     layout->addWidget(m_status);
 
     m_fnPlot = plot::createPlot(this, QStringLiteral("toleranceFnHistogram"), {260, 150});

@@ -117,6 +117,9 @@ private slots:
             total += it->value;
         QCOMPARE(total, double(stable));
 
+        if (qEnvironmentVariableIsSet("ISOLAB_SHOT_DIR")) // to look at it
+            panel.grab().save(qEnvironmentVariable("ISOLAB_SHOT_DIR") + "/tolerance-panel.png");
+
         // The worst sample is unstable; opened, its design has no stable operating point.
         QSignalSpy open(&panel, &TolerancePanel::openDesignRequested);
         QVERIFY(panel.openWorstButton()->isEnabled());
