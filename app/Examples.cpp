@@ -21,7 +21,7 @@ const QStringList kSpecOrder = {"driver-seat",        "negative-stiffness-vertic
                                 "horizontal-pendulum", "horizontal-zero-length",
                                 "lacoste",            "air-spring",
                                 "euler-spring",       "carrella-qzs",
-                                "machine-mount"};
+                                "machine-mount",      "3d-table"};
 
 } // namespace
 

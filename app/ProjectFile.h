@@ -5,19 +5,26 @@
 /// save, and the bundled examples (":/examples/NAME.isolab").
 
 #include "model/Design.hpp"
+#include "model/MultiAxis.hpp"
 
 #include <QByteArray>
 #include <QJsonObject>
 #include <QString>
 #include <QStringList>
 
+#include <optional>
 #include <stdexcept>
 
 namespace isolab {
 
 /// A design as held in a project file, plus what the core does not know about.
 struct ProjectDocument {
+    /// The design; in a multi-axis project the effective design of its first axis (z, x, y
+    /// order), which `multiAxis` holds with the others.
     Design design;
+    /// Set for a version-2 multi-axis file (`axes`, `stack`); empty for a one-axis file. When
+    /// set, the writer writes it (and not `design`).
+    std::optional<MultiAxisDesign> multiAxis;
     QJsonObject view;     ///< GUI view state ("view" key), kept verbatim
     QStringList warnings; ///< unknown keys kept, migrations applied, …
     QString sourceName;   ///< the path or "example:NAME" it was read from

@@ -3,6 +3,7 @@
 #include "Examples.h"
 #include "JsonErrorPath.h"
 #include "Migrations.h"
+#include "MultiAxisFile.h"
 #include "model/DesignFields.hpp"
 #include "model/Model.hpp"
 
@@ -197,6 +198,16 @@ void ProjectReader::read(QJsonObject root) {
     if (version < Migrations::kOldestVersion)
         fail("version", QStringLiteral("unknown version %1").arg(version));
     Migrations::migrate(root, version, m_doc.warnings);
+    if (root.contains("axes") || root.contains("stack")) { // the multi-axis form (SPEC §2)
+        if (!root.contains("axes"))
+            fail("axes", "missing: a stack needs the axes it lists ({\"z\": {…}, \"x\": {…}})");
+        if (version < 2)
+            fail("version", QStringLiteral("a multi-axis project (axes) is a version-2 file, "
+                                           "got version %1")
+                                .arg(version));
+        readMultiAxis(root, m_source, m_baseDir, m_doc);
+        return;
+    }
 
     for (const char* key : fileTopLevelKeys()) {
         const std::string k = key;

@@ -1,6 +1,7 @@
 #include "ProjectFile.h"
 
 #include "JsonWriter.h"
+#include "MultiAxisFile.h"
 #include "model/Catalogue.hpp"
 #include "model/DesignFields.hpp"
 
@@ -150,13 +151,18 @@ bool sectionWritten(const Design& d, const std::string& section) {
     });
 }
 
+/// Whether `f` belongs to the project rather than to an axis (multi-axis file, SPEC §2).
+bool sharedField(const DesignField& f) { return isSharedAxisKey(f.path); }
+
 /// The members of object `section` in table order; a subsection where its first field is.
-void writeSection(ObjectWriter& w, const Design& d, const std::string& section) {
+/// `axisObject`: an axis of a multi-axis file, which leaves out the shared fields.
+void writeSection(ObjectWriter& w, const Design& d, const std::string& section,
+                  bool axisObject = false) {
     std::set<std::string> done;
     for (const DesignField& f : designFields()) {
         const std::string s = f.section();
         if (s == section) {
-            if (f.writtenFor(d)) {
+            if (f.writtenFor(d) && !(axisObject && sharedField(f))) {
                 w.key(f.key());
                 appendField(w.out(), f, d);
             }
@@ -188,7 +194,8 @@ void writeSection(ObjectWriter& w, const Design& d, const std::string& section) 
 }
 
 /// Top-level member `key` made of design-level fields; false when nothing is written.
-bool writeTopLevel(QByteArray& out, const Design& d, const std::string& key) {
+bool writeTopLevel(QByteArray& out, const Design& d, const std::string& key,
+                   bool axisObject = false) {
     std::vector<const DesignField*> fields;
     for (const DesignField& f : designFields())
         if (topKey(f.path) == key)
@@ -208,7 +215,7 @@ bool writeTopLevel(QByteArray& out, const Design& d, const std::string& key) {
         out += ']';
     } else { // an object (payload)
         ObjectWriter w(out);
-        writeSection(w, d, key);
+        writeSection(w, d, key, axisObject);
         w.close();
     }
     return true;
@@ -228,7 +235,8 @@ int versionFor(const Design& d) {
 
 namespace ProjectFile {
 
-QByteArray toJson(const ProjectDocument& doc) {
+QByteArray designJson(const ProjectDocument& doc, bool axisObject,
+                      const std::vector<std::pair<std::string, QByteArray>>& leading) {
     const Design& d = doc.design;
     QByteArray out;
     out += "{\n";
@@ -239,8 +247,14 @@ QByteArray toJson(const ProjectDocument& doc) {
         appendString(out, key);
         out += ": ";
     };
+    for (const auto& [k, v] : leading) {
+        member(k);
+        out += v;
+    }
     for (const char* key : fileTopLevelKeys()) {
         const std::string k = key;
+        if (axisObject && (k == "format" || k == "version" || k == "view" || isSharedAxisKey(k)))
+            continue;
         if (k == "format") {
             member(k);
             out += "\"isolab\"";
@@ -258,7 +272,7 @@ QByteArray toJson(const ProjectDocument& doc) {
             const qsizetype mark = out.size();
             const bool wasFirst = first;
             member(k);
-            if (!writeTopLevel(out, d, k)) {
+            if (!writeTopLevel(out, d, k, axisObject)) {
                 out.truncate(mark);
                 first = wasFirst;
             }
@@ -273,6 +287,18 @@ QByteArray toJson(const ProjectDocument& doc) {
     }
     out += "\n}\n";
     return out;
+}
+
+QByteArray toJson(const ProjectDocument& doc) {
+    if (doc.multiAxis && !writesAsOneAxis(*doc.multiAxis))
+        return multiAxisJson(doc);
+    if (doc.multiAxis) { // one axis and no version-2 key of the multi-axis form: version 1
+        ProjectDocument single = doc;
+        single.design = axisDesign(*doc.multiAxis, doc.multiAxis->axes.begin()->first);
+        single.multiAxis.reset();
+        return designJson(single, false, {});
+    }
+    return designJson(doc, false, {});
 }
 
 void write(const QString& path, const ProjectDocument& doc) {

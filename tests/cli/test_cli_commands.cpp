@@ -27,7 +27,7 @@ const QStringList kExamples = {"driver-seat",        "negative-stiffness-vertica
                                "horizontal-pendulum", "horizontal-zero-length",
                                "lacoste",            "air-spring",
                                "euler-spring",       "carrella-qzs",
-                               "machine-mount"};
+                               "machine-mount",      "3d-table"};
 
 } // namespace
 

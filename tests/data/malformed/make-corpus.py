@@ -103,3 +103,45 @@ variant("csv-is-a-folder", lambda d: d.__setitem__("added", [{"type": "force_tab
 variant("csv-missing-file", lambda d: d.__setitem__(
     "added", [{"type": "force_table", "points": "no-such-table-anywhere.csv"}]))
 variant("csv-is-dev-stdin", lambda d: d.__setitem__("added", [{"type": "force_table", "points": "/dev/stdin"}]))
+# --- multi-axis projects (version 2: axes, stack, stage_mass, same_as), from 3d-table --------
+AXES = json.loads(open(os.path.join(here, "..", "..", "..", "resources", "examples",
+                                    "3d-table.isolab"), "rb").read())
+
+
+def axes_variant(name, edit):
+    d = json.loads(json.dumps(AXES))
+    edit(d)
+    put(name, json.dumps(d, indent=2, allow_nan=True))
+
+
+def both_same_as(d):
+    d["axes"]["x"] = {"same_as": "y"}
+    d["axes"]["y"] = {"same_as": "x"}
+
+
+axes_variant("axes-same-as-cycle", both_same_as)
+axes_variant("axes-same-as-itself", lambda d: d["axes"].__setitem__("y", {"same_as": "y"}))
+axes_variant("axes-same-as-missing-axis", lambda d: (d["axes"].pop("x"), d.__setitem__("stack", ["y", "z"])))
+axes_variant("axes-same-as-unknown", lambda d: d["axes"].__setitem__("y", {"same_as": "w"}))
+axes_variant("axes-same-as-with-design", lambda d: d["axes"]["y"].__setitem__("original", []))
+axes_variant("axes-unknown-axis", lambda d: d["axes"].__setitem__("w", d["axes"]["x"]))
+axes_variant("axes-empty", lambda d: d.__setitem__("axes", {}))
+axes_variant("axes-is-list", lambda d: d.__setitem__("axes", [d["axes"]["z"]]))
+axes_variant("axes-axis-is-number", lambda d: d["axes"].__setitem__("z", 5))
+axes_variant("axes-stack-missing-axis", lambda d: d.__setitem__("stack", ["x", "z"]))
+axes_variant("axes-stack-twice", lambda d: d.__setitem__("stack", ["x", "y", "y", "z"]))
+axes_variant("axes-stack-unknown-axis", lambda d: d.__setitem__("stack", ["x", "w", "z"]))
+axes_variant("axes-stack-not-a-list", lambda d: d.__setitem__("stack", "x, y, z"))
+axes_variant("axes-stack-absent", lambda d: d.pop("stack"))
+axes_variant("axes-stack-without-axes", lambda d: d.pop("axes"))
+axes_variant("axes-stage-mass-negative", lambda d: d["axes"]["x"].__setitem__("stage_mass", -6))
+axes_variant("axes-stage-mass-text", lambda d: d["axes"]["z"].__setitem__("stage_mass", "3 kg"))
+axes_variant("axes-same-as-stage-mass-negative", lambda d: d["axes"]["y"].__setitem__("stage_mass", -1))
+axes_variant("axes-payload-mass-in-axis", lambda d: d["axes"]["z"]["payload"].__setitem__("mass", 50))
+axes_variant("axes-payload-mass-missing", lambda d: d.__setitem__("payload", {}))
+axes_variant("axes-orientation-at-top", lambda d: d["payload"].__setitem__("orientation", "vertical"))
+axes_variant("axes-design-key-at-top", lambda d: d.__setitem__("original", []))
+axes_variant("axes-gravity-in-axis", lambda d: d["axes"]["x"].__setitem__("gravity", 9.81))
+axes_variant("axes-element-negative", lambda d: d["axes"]["x"]["added"][0].__setitem__("stiffness", -500))
+axes_variant("axes-range-beyond-pendulum", lambda d: d["axes"]["x"].__setitem__("range", [-1.5, 1.5]))
+axes_variant("axes-version-1", lambda d: d.__setitem__("version", 1))
