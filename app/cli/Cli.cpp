@@ -1,5 +1,6 @@
 #include "cli/Cli.h"
 
+#include "cli/AxisCommand.h"
 #include "cli/CliSupport.h"
 #include "cli/Commands.h"
 #include "cli/ReportCommand.h"
@@ -164,7 +165,13 @@ int run(const QStringList& args, Io& io) {
         if (c.name != a)
             continue;
         // Every failure ends here as one line on stderr and the exit code of SPEC §3.
+        std::function<int(const QStringList&, Io&)> guarded = [&](const QStringList& rest,
+                                                                 Io& to) {
+            return run(QStringList{args[0], a} + rest, to);
+        };
         try {
+            if (c.operands == "FILE") // --axis and multi-axis projects (AxisCommand.h)
+                return runForAxes(c, args.mid(2), io, guarded);
             return c.run(args.mid(2), io);
         } catch (const HelpRequested& h) {
             io.out << h.text;

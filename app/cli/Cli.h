@@ -14,6 +14,11 @@ enum Exit { Ok = 0, AnalysisFailed = 1, BadInput = 2 };
 struct Io {
     QTextStream& out;
     QTextStream& err;
+    /// The axis of a multi-axis project the command analyses ("z", "x", "y"); empty: every
+    /// axis (see AxisCommand.h).
+    QString axis = {};
+    /// A run for one axis of several: the project's warnings were printed already.
+    bool axisRun = false;
 };
 
 /// One option of a sub-command, as parsed and as `--help` shows it.

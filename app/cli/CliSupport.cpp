@@ -1,5 +1,7 @@
 #include "cli/CliSupport.h"
 
+#include "cli/AxisCommand.h"
+
 #include <QFile>
 #include <QJsonDocument>
 #include <QSaveFile>
@@ -140,25 +142,39 @@ QString commandHelp(const QString& command, const QList<OptionSpec>& specs) {
         if (c.name == command)
             s += "usage: isolab " + c.name + (synopsis(c).isEmpty() ? "" : " " + synopsis(c)) +
                  "\n\n" + c.summary + "\n";
-    if (!specs.isEmpty()) {
+    // Every command that reads FILE takes --axis (AxisCommand.h).
+    QList<OptionSpec> all = specs;
+    bool perAxis = false;
+    for (const auto& c : commands())
+        if (c.name == command && c.operands == "FILE" && command != "validate")
+            perAxis = true;
+    if (perAxis)
+        all << axisOption();
+    if (!all.isEmpty()) {
         s += "\noptions:\n";
         qsizetype width = 0;
-        for (const auto& o : specs)
+        for (const auto& o : all)
             width = std::max(width, o.name.size() + (o.valueName.isEmpty() ? 0 : o.valueName.size() + 1));
-        for (const auto& o : specs) {
+        for (const auto& o : all) {
             const QString left = o.name + (o.valueName.isEmpty() ? "" : " " + o.valueName);
             s += "  " + left.leftJustified(width + 2) + o.help + "\n";
         }
     }
+    if (perAxis)
+        s += axisHelpNote();
     s += "\nFILE is a path or example:NAME (isolab examples lists them). Exit status: 0 ok, 1 the\n"
          "analysis could not produce the result, 2 bad usage or bad input.\n";
     return s;
 }
 
 ProjectDocument loadProject(const QString& file, Io& io, bool quiet) {
+    return selectAxis(loadWholeProject(file, io, quiet), io);
+}
+
+ProjectDocument loadWholeProject(const QString& file, Io& io, bool quiet) {
     try {
         ProjectDocument doc = ProjectFile::read(file);
-        if (!quiet)
+        if (!quiet && !io.axisRun)
             for (const auto& w : doc.warnings)
                 io.err << "warning: " << w << "\n";
         return doc;

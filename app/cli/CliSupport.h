@@ -97,7 +97,11 @@ QString commandHelp(const QString& command, const QList<OptionSpec>& specs);
 
 /// Reads the project (a path or example:NAME); ProjectFileError becomes a usage error (2).
 /// Warnings go to `io.err` as "warning: …" unless `quiet`.
+/// In a multi-axis project: the axis `io.axis` names (see AxisCommand.h; without one, several
+/// axes throw AxesRequested and the command runs once per axis).
 ProjectDocument loadProject(const QString& file, Io& io, bool quiet = false);
+/// The whole project, every axis (validate, report).
+ProjectDocument loadWholeProject(const QString& file, Io& io, bool quiet = false);
 
 /// A JSON number, or null when not finite.
 QJsonValue num(double v);

@@ -65,7 +65,9 @@ int runReportCommand(const QStringList& args, Io& io) {
     if (!(ro.maxWallSeconds > 0))
         throw usageError("--timeout: must be positive");
 
-    const ProjectDocument doc = loadProject(opt.file(), io);
+    // A multi-axis project: every axis in one report, or the one --axis names.
+    const ProjectDocument doc =
+        io.axis.isEmpty() ? loadWholeProject(opt.file(), io) : loadProject(opt.file(), io);
 
     // The plots are widgets: they need a QApplication. Make one (offscreen) when there is no
     // application yet; a plain QCoreApplication cannot be upgraded.

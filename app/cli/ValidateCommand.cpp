@@ -10,7 +10,7 @@ QList<OptionSpec> validateOptions() {
 
 int runValidate(const QStringList& args, Io& io) {
     const Options opt("validate", args, validateOptions());
-    const ProjectDocument doc = loadProject(opt.file(), io, /*quiet=*/true);
+    const ProjectDocument doc = loadWholeProject(opt.file(), io, /*quiet=*/true);
     for (const auto& w : doc.warnings)
         io.out << "warning: " << w << "\n";
     io.out << "ok\n";
