@@ -1,5 +1,6 @@
 #include "report/ReportWriter.h"
 
+#include "report/ReportAxes.h"
 #include "report/ReportComfort.h"
 #include "report/ReportFigures.h"
 #include "report/ReportTables.h"
@@ -190,6 +191,9 @@ void drawDoc(QPainter& p, QTextDocument& doc, QPointF at) {
 
 ReportWriter::ReportWriter(const ReportData& data) : m_data(data) {}
 
+ReportWriter::ReportWriter(const MultiAxisReport& multi)
+    : m_data(multi.data.front()), m_multi(&multi) {}
+
 bool ReportWriter::write(const QString& pdfPath, QString* error) {
     auto fail = [&](const QString& why) {
         if (error)
@@ -217,39 +221,59 @@ bool ReportWriter::write(const QString& pdfPath, QString* error) {
 
     Flow flow(content.width(), content.height(), &writer);
     int section = 1;
-    flow.addHtml(report::titleBlock(m_data), 0);
-    flow.addTable(report::designTable(m_data, section++), mm(6));
-    flow.addTable(report::resultsTable(m_data, section), mm(6));
-    ++section;
-    if (m_data.combined.ok())
-        flow.addTable(report::equilibriaTable(m_data), mm(3));
-    if (const QString n = report::notes(m_data); !n.isEmpty())
-        flow.addHtml(n, mm(3));
-    if (m_data.comfort)
-        flow.addTable(report::comfortTable(m_data, section++), mm(6));
-
     const int figW = qRound(content.width());
     // 88 mm: the first figure with its heading and caption fits under the results and
     // equilibria tables on a page that is half full (with 96 mm it went to the next page).
     const int figH = qRound(mm(88));
-    std::vector<report::Figure> figures = report::buildFigures(m_data, figW, figH);
-    report::appendComfortFigures(figures, m_data, figW, figH);
-    if (!figures.empty()) {
+    std::vector<std::vector<report::Figure>> figureSets; // drawn after the layout
+    int figureNo = 0;
+    // One design's tables and figures; `axis` names the axis of a multi-axis project.
+    auto flowDesign = [&](const ReportData& d, const QString& axis) {
+        flow.addTable(report::designTable(d, section++), mm(6));
+        flow.addTable(report::resultsTable(d, section), mm(6));
+        ++section;
+        if (d.combined.ok())
+            flow.addTable(report::equilibriaTable(d), mm(3));
+        if (const QString n = report::notes(d); !n.isEmpty())
+            flow.addHtml(n, mm(3));
+        if (d.comfort)
+            flow.addTable(report::comfortTable(d, section++), mm(6));
+        figureSets.push_back(report::buildFigures(d, figW, figH));
+        std::vector<report::Figure>& figures = figureSets.back();
+        report::appendComfortFigures(figures, d, figW, figH);
+        if (figures.empty())
+            return;
         // The figures follow the tables on the same page when there is room (a page break here
         // left a page holding a short table alone); the heading stays with the first figure.
+        const QString prefix = axis.isEmpty() ? QString() : QStringLiteral("Axis %1: ").arg(axis);
         std::vector<std::shared_ptr<Block>> blocks;
         for (std::size_t i = 0; i < figures.size(); ++i) {
             auto b = std::make_shared<Block>();
             b->figure = &figures[i];
             b->doc = flow.document(QStringLiteral("<p class=\"caption\"><b>Figure %1.</b> %2</p>")
-                                       .arg(i + 1)
-                                       .arg(figures[i].caption.toHtmlEscaped()));
+                                       .arg(++figureNo)
+                                       .arg((prefix + figures[i].caption).toHtmlEscaped()));
             blocks.push_back(std::move(b));
         }
-        flow.addHtml(QStringLiteral("<h2>%1&nbsp;&nbsp;Figures</h2>").arg(section), mm(8),
-                     mm(3) + blocks.front()->height());
+        flow.addHtml(QStringLiteral("<h2>%1&nbsp;&nbsp;Figures%2</h2>")
+                         .arg(section)
+                         .arg(axis.isEmpty() ? QString() : QStringLiteral(", axis ") + axis),
+                     mm(8), mm(3) + blocks.front()->height());
         for (std::size_t i = 0; i < blocks.size(); ++i)
             flow.add(blocks[i], i == 0 ? mm(3) : mm(7));
+    };
+    if (m_multi) { // the 3-D summary first, then every axis from a new page
+        flow.addHtml(report::multiAxisTitleBlock(*m_multi), 0);
+        flow.addTable(report::axesSummaryTable(*m_multi, section++), mm(6));
+        for (std::size_t i = 0; i < m_multi->data.size(); ++i) {
+            flow.newPage();
+            flow.addHtml(report::axisHeading(*m_multi, i), 0);
+            flowDesign(m_multi->data[i], QString::fromUtf8(toString(m_multi->axes[i]).data()));
+            ++section;
+        }
+    } else {
+        flow.addHtml(report::titleBlock(m_data), 0);
+        flowDesign(m_data, {});
     }
     m_pages = flow.pages();
 
@@ -340,6 +364,19 @@ bool writeReport(const ProjectDocument& doc, const QString& pdfPath, ReportOptio
                  QString* error, const Progress& progress, int* pages) {
     if (options.fileName.isEmpty())
         options.fileName = doc.sourceName;
+    if (doc.multiAxis && doc.multiAxis->axes.size() > 1) {
+        const MultiAxisReport r = computeMultiAxisReport(*doc.multiAxis, options, progress);
+        if (r.cancelled) {
+            if (error)
+                *error = QStringLiteral("cancelled");
+            return false;
+        }
+        ReportWriter w(r);
+        const bool ok = w.write(pdfPath, error);
+        if (pages)
+            *pages = w.pageCount();
+        return ok;
+    }
     return writeReport(doc.design, pdfPath, options, error, progress, pages);
 }
 
