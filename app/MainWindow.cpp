@@ -3,6 +3,7 @@
 #include "AnalysisRunner.h"
 #include "HelpBrowser.h"
 #include "Autosave.h"
+#include "AxisTabs.h"
 #include "CurveViews.h"
 #include "DesignText.h"
 #include "Handles.h"
@@ -39,6 +40,7 @@
 #include <QToolBar>
 #include <qcustomplot.h>
 #include <QUndoStack>
+#include <QVBoxLayout>
 
 #include <optional>
 
@@ -65,7 +67,15 @@ MainWindow::MainWindow(QWidget* parent, bool askRecovery) : QMainWindow(parent) 
     m_autosave = new Autosave(m_project, this);
 
     m_editor = new PotentialEditor(this);
-    setCentralWidget(m_editor);
+    // A multi-axis project: the axis tabs and the 3-D summary above the editor (AxisTabs.h).
+    auto* central = new QWidget(this);
+    auto* centralLayout = new QVBoxLayout(central);
+    centralLayout->setContentsMargins(0, 0, 0, 0);
+    centralLayout->setSpacing(0);
+    m_axisTabs = new AxisTabs(m_project, central);
+    centralLayout->addWidget(m_axisTabs);
+    centralLayout->addWidget(m_editor, 1);
+    setCentralWidget(central);
     buildDocks();
     buildActions();
     setAcceptDrops(true);
@@ -156,6 +166,8 @@ void MainWindow::buildActions() {
     QMenu* newMenu = file->addMenu(tr("&New"));
     QAction* newEmptyAct = newMenu->addAction(tr("&Empty design"), this, &MainWindow::newEmpty);
     newEmptyAct->setShortcut(QKeySequence::New);
+    newMenu->addAction(tr("&3-D project (axes z, x, y)"), this, &MainWindow::newMultiAxis)
+        ->setObjectName(QStringLiteral("newMultiAxis"));
     newMenu->addSeparator();
     QMenu* examples = file->addMenu(tr("Open &Example"));
     for (const QString& name : ProjectFile::exampleNames()) {
@@ -187,6 +199,7 @@ void MainWindow::buildActions() {
     quit->setShortcut(QKeySequence::Quit);
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    m_axisTabs->buildMenu(menuBar()->addMenu(tr("A&xes")));
     QAction* undo = m_project->undoStack()->createUndoAction(this, tr("&Undo"));
     undo->setShortcut(QKeySequence::Undo);
     QAction* redo = m_project->undoStack()->createRedoAction(this, tr("&Redo"));
@@ -363,6 +376,16 @@ void MainWindow::revert() {
         openFile(m_project->filePath());
 }
 
+void MainWindow::newMultiAxis() {
+    if (!maybeSave())
+        return;
+    // The bundled 3-D table is the starting point: a working stage per axis.
+    ProjectDocument doc = ProjectFile::read(QStringLiteral("example:3d-table"));
+    doc.multiAxis->title = tr("New 3-D project").toStdString();
+    doc.design.title = doc.multiAxis->title;
+    m_project->resetDocument(doc);
+}
+
 void MainWindow::newEmpty() {
     if (!maybeSave())
         return;
@@ -498,7 +521,7 @@ bool MainWindow::offerRecovery(bool autoAccept) {
             accept = box.exec() == QMessageBox::Yes;
         }
         if (accept) {
-            m_project->reset(doc->design, origin, doc->view);
+            m_project->resetDocument(*doc, origin);
             // Recovered work is unsaved work: mark it dirty so it is not lost again.
             m_project->editDesign(doc->design, tr("Recovered design"));
             restored = true;

@@ -19,6 +19,7 @@ class FnAmplitudeView;
 class DesignTreeDock;
 class ParameterDock;
 class AnalysisDocks;
+class AxisTabs;
 struct CheapResults;
 
 class MainWindow : public QMainWindow {
@@ -38,6 +39,7 @@ public:
     AnalysisRunner* runner() const { return m_runner; }
     Autosave* autosave() const { return m_autosave; }
     AnalysisDocks* analysisDocks() const { return m_analysis; }
+    AxisTabs* axisTabs() const { return m_axisTabs; }
 
     /// Opens a file or "example:NAME"; shows an error box (or returns false quietly in tests).
     bool openFile(const QString& pathOrExample, bool quiet = false);
@@ -62,6 +64,7 @@ private:
     void open();
     void revert();
     void newEmpty();
+    void newMultiAxis();
     void addRecent(const QString& path);
     void rebuildRecentMenu();
     void buildExportMenus(QMenu* file);
@@ -78,6 +81,7 @@ private:
     DesignTreeDock* m_tree;
     ParameterDock* m_params;
     AnalysisDocks* m_analysis = nullptr;
+    AxisTabs* m_axisTabs = nullptr;
     QMenu* m_recentMenu = nullptr;
     QMenu* m_viewMenu = nullptr;
     QLabel* m_statusFn = nullptr;

@@ -219,6 +219,7 @@ void MultiAxisReader::read(const QJsonObject& root) {
         fail("stack", "missing: the axes from the ground up, e.g. [\"x\", \"y\", \"z\"]");
     }
 
+    shareValues(p);
     try {
         validateMultiAxis(p);
     } catch (const DesignError& e) {

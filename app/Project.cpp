@@ -193,8 +193,7 @@ bool Project::commitPreview(const QList<ParamChange>& changes, QString* error) {
 void Project::open(const QString& pathOrExample) {
     const ProjectDocument doc = ProjectFile::read(pathOrExample);
     const bool example = pathOrExample.startsWith(QStringLiteral("example:"));
-    reset(doc.design, example ? pathOrExample : QFileInfo(pathOrExample).absoluteFilePath(),
-          doc.view);
+    resetDocument(doc, example ? pathOrExample : QFileInfo(pathOrExample).absoluteFilePath());
     m_warnings = doc.warnings;
     emit fileStateChanged();
 }
@@ -202,6 +201,7 @@ void Project::open(const QString& pathOrExample) {
 void Project::reset(const Design& design, const QString& path, const QJsonObject& view) {
     m_undo->clear();
     m_design = design;
+    m_multi.reset();
     m_preview.reset();
     const bool example = path.startsWith(QStringLiteral("example:"));
     m_filePath = example ? QString() : path;
@@ -209,22 +209,15 @@ void Project::reset(const Design& design, const QString& path, const QJsonObject
     m_view = view;
     m_warnings.clear();
     m_undo->setClean();
+    emit axesChanged();
     emit designChanged();
     emit fileStateChanged();
 }
 
-QByteArray Project::toBytes() const {
-    ProjectDocument doc;
-    doc.design = m_design;
-    doc.view = m_view;
-    return ProjectFile::toJson(doc);
-}
+QByteArray Project::toBytes() const { return ProjectFile::toJson(document()); }
 
 void Project::save(const QString& path) {
-    ProjectDocument doc;
-    doc.design = m_design;
-    doc.view = m_view;
-    ProjectFile::write(path, doc); // throws: the document stays dirty and keeps its old name
+    ProjectFile::write(path, document()); // throws: the document stays dirty and keeps its old name
     m_filePath = QFileInfo(path).absoluteFilePath();
     m_exampleName.clear();
     m_undo->setClean();

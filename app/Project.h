@@ -4,6 +4,7 @@
 // exactly one command on release. Everything else observes designChanged().
 #include "model/ParamChange.hpp"
 #include "model/Design.hpp"
+#include "model/MultiAxis.hpp"
 
 #include <QJsonObject>
 #include <QObject>
@@ -14,6 +15,16 @@
 class QUndoStack;
 
 namespace isolab {
+
+struct ProjectDocument;
+
+/// The whole document state an axis edit replaces (ProjectAxes.cpp): the project's axes and the
+/// design of the axis shown.
+struct AxesState {
+    std::optional<MultiAxisDesign> multi;
+    Axis axis = Axis::Z;
+    Design design;
+};
 
 class Project : public QObject {
     Q_OBJECT
@@ -75,14 +86,47 @@ public:
     /// Used by the commands only.
     void applyDesign(const Design& d);
 
+    // ---- axes of a multi-axis project (ProjectAxes.cpp) ----------------------------------
+    // `design()` is always the effective one-DOF design of the axis shown (its payload mass
+    // the mass that axis supports); the other axes wait in the project.
+    bool isMultiAxis() const { return m_multi.has_value(); }
+    /// The project's axes (z, x, y order); a one-axis design: its own axis.
+    std::vector<Axis> axes() const;
+    Axis currentAxis() const;
+    /// Shows another axis (navigation, not an edit): the views follow.
+    void setCurrentAxis(Axis a);
+    /// The whole project with the shown axis's edits folded in; empty for a one-axis design.
+    std::optional<MultiAxisDesign> multiAxisProject() const;
+    /// Adds an axis (one undo step): a one-axis design becomes a multi-axis project. y is
+    /// `same_as` x when x exists. False when it is there already.
+    bool addAxis(Axis a);
+    /// Removes an axis (one undo step); axes that were `same_as` it get its design. False when
+    /// it is the last one.
+    bool removeAxis(Axis a);
+    /// Replaces the document with a read one (multi-axis or not), like reset().
+    void resetDocument(const ProjectDocument& doc, const QString& path = {});
+    /// Used by the commands only.
+    AxesState axesState() const;
+    void applyAxesState(const AxesState& s);
+    /// Used by the commands only: shows axis `a` if the project has it (undo goes to the edit).
+    void showAxisOf(std::optional<Axis> a);
+
 signals:
     /// Any change of the design shown (edit, undo, preview, open).
     void designChanged();
     /// File name or dirty state changed.
     void fileStateChanged();
+    /// The axes or the axis shown changed.
+    void axesChanged();
 
 private:
+    /// `m_multi` with `m_design` (the shown axis) folded back in.
+    MultiAxisDesign folded() const;
+    ProjectDocument document() const;
+
     Design m_design;
+    std::optional<MultiAxisDesign> m_multi; ///< set for a multi-axis project
+    Axis m_axis = Axis::Z;                   ///< the axis shown (multi-axis)
     std::optional<Design> m_preview;
     QUndoStack* m_undo;
     QString m_filePath;

@@ -2,6 +2,7 @@
 // The generic set-parameter command: one or several parameters (by JSON path) from their old to
 // their new values, including the "balance" state, as one undo step.
 #include "PotentialEditor.h"
+#include "Project.h"
 
 #include <QUndoCommand>
 
@@ -27,6 +28,7 @@ private:
     void apply(bool forward);
     Project* m_project;
     QList<Change> m_changes;
+    std::optional<Axis> m_axis; ///< multi-axis project: the axis edited
 };
 
 /// Structural edits (add, remove, duplicate, reorder, rename, enable): design before → after.
@@ -39,6 +41,19 @@ public:
 private:
     Project* m_project;
     Design m_before, m_after;
+    std::optional<Axis> m_axis; ///< multi-axis project: the axis edited
+};
+
+/// Adding or removing an axis of a multi-axis project: the whole axes state before → after.
+class EditAxesCommand : public QUndoCommand {
+public:
+    EditAxesCommand(Project* project, AxesState before, AxesState after, const QString& text);
+    void undo() override { m_project->applyAxesState(m_before); }
+    void redo() override { m_project->applyAxesState(m_after); }
+
+private:
+    Project* m_project;
+    AxesState m_before, m_after;
 };
 
 } // namespace isolab

@@ -111,6 +111,15 @@ Design axisDesign(const MultiAxisDesign& p, Axis a) {
     return d;
 }
 
+void shareValues(MultiAxisDesign& p) {
+    for (auto& [a, e] : p.axes) {
+        e.design.title = p.title;
+        e.design.description = p.description;
+        e.design.gravity = p.gravity;
+        e.design.payload.mass = p.payloadMass;
+    }
+}
+
 void validateMultiAxis(const MultiAxisDesign& p) {
     if (!(p.payloadMass > 0) || !std::isfinite(p.payloadMass))
         throw DesignError("payload.mass", "must be positive, got " + formatNumber(p.payloadMass));

@@ -69,6 +69,10 @@ double supportedMass(const MultiAxisDesign& p, Axis a);
 /// the project's title, description and gravity, and `payload.mass` = `supportedMass`.
 Design axisDesign(const MultiAxisDesign& p, Axis a);
 
+/// Copies the project's shared values (title, description, gravity, payload mass) into every
+/// axis's own design, where they are not used: two projects that mean the same compare equal.
+void shareValues(MultiAxisDesign& p);
+
 /// Checks the structure: at least one axis; the stack lists every axis exactly once and
 /// nothing else; no negative or non-finite stage mass; `same_as` names another axis of the
 /// project with no cycle; a positive payload mass. Throws DesignError naming the JSON path

@@ -1,0 +1,169 @@
+// Multi-axis projects in the workbench (SPEC §5), driven with the events a person sends: File ▸
+// New ▸ 3-D project from the menu bar, a click on the x tab, a drag of a handle there, Ctrl+Z,
+// Ctrl+Y, clicks on the other tabs, Axes ▸ Remove axis shown and its undo; then save and reopen:
+// the project is identical, and the autosave bytes hold every axis.
+#include "AxisTabs.h"
+#include "MainWindow.h"
+#include "Project.h"
+#include "ProjectFile.h"
+#include "WindowFixture.h"
+
+#include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QTabBar>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <QtTest>
+
+using namespace isolab;
+
+namespace {
+
+/// Opens the menus of `path` (texts without "&") from the menu bar with mouse clicks, as a
+/// person does, and clicks the last one.
+bool chooseMenu(MainWindow& w, const QStringList& path) {
+    QMenuBar* bar = w.menuBar();
+    QWidget* in = bar;
+    QList<QAction*> actions = bar->actions();
+    for (qsizetype i = 0; i < path.size(); ++i) {
+        QAction* found = nullptr;
+        for (QAction* a : actions)
+            if (a->text().remove('&').startsWith(path[i]))
+                found = a;
+        if (!found) {
+            qWarning("no menu entry %s", qPrintable(path[i]));
+            return false;
+        }
+        const QRect r =
+            in == bar ? bar->actionGeometry(found) : static_cast<QMenu*>(in)->actionGeometry(found);
+        QTest::mouseMove(in, r.center());
+        QTest::mouseClick(in, Qt::LeftButton, {}, r.center());
+        if (i + 1 == path.size())
+            return true;
+        QMenu* sub = found->menu();
+        if (!sub || !QTest::qWaitFor([sub] { return sub->isVisible(); }, 3000)) {
+            qWarning("menu %s did not open", qPrintable(path[i]));
+            return false;
+        }
+        in = sub;
+        actions = sub->actions();
+    }
+    return false;
+}
+
+/// Clicks the tab of `axis`.
+bool clickTab(MainWindow& w, const QString& axis) {
+    QTabBar* tabs = w.axisTabs()->tabBar();
+    for (int i = 0; i < tabs->count(); ++i)
+        if (tabs->tabData(i).toString() == axis) {
+            QTest::mouseClick(tabs, Qt::LeftButton, {}, tabs->tabRect(i).center());
+            return true;
+        }
+    return false;
+}
+
+/// Drags handle 0 of the potential editor sideways by `dx` pixels.
+void dragHandle(PotentialEditor* ed, int dx) {
+    const QPoint p0 = windowfixture::pressHandle(ed, 0);
+    for (int k = 1; k <= 5; ++k)
+        QTest::mouseMove(ed->plot(), p0 + QPoint(dx * k / 5, 0));
+    QTest::mouseRelease(ed->plot(), Qt::LeftButton, Qt::NoModifier, p0 + QPoint(dx, 0));
+}
+
+} // namespace
+
+class TestMultiAxisGui : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { windowfixture::isolateSettings("test_multiaxis_gui"); }
+
+    void createDragUndoSwitchSaveReopen() {
+        MainWindow w;
+        QVERIFY(windowfixture::showExample(w));
+        Project* project = w.project();
+        QVERIFY(!project->isMultiAxis());
+        QVERIFY(!w.axisTabs()->isVisible()); // a one-axis design has no tabs
+
+        QVERIFY(chooseMenu(w, {"File", "New", "3-D project"}));
+        QTRY_VERIFY(project->isMultiAxis());
+        QTRY_VERIFY(w.axisTabs()->isVisible());
+        QTabBar* tabs = w.axisTabs()->tabBar();
+        QCOMPARE(tabs->count(), 3);
+        QVERIFY(project->currentAxis() == Axis::Z);
+        QVERIFY(w.axisTabs()->summaryLabel()->text().contains("57 kg")); // x carries 57 kg
+        const MultiAxisDesign created = *project->multiAxisProject();
+
+        // The x tab: the editor shows the horizontal stage with its supported mass.
+        QVERIFY(clickTab(w, "x"));
+        QTRY_VERIFY(project->currentAxis() == Axis::X);
+        QCOMPARE(project->design().payload.mass, 57.0);
+        QVERIFY(project->design().payload.orientation == Orientation::Horizontal);
+        QVERIFY(!project->isDirty()); // switching axes is not an edit
+
+        dragHandle(w.potentialEditor(), 40);
+        QTRY_COMPARE(project->undoStack()->count(), 1);
+        const MultiAxisDesign dragged = *project->multiAxisProject();
+        QVERIFY(!(dragged.axes.at(Axis::X) == created.axes.at(Axis::X)));
+        QVERIFY(dragged.axes.at(Axis::Z) == created.axes.at(Axis::Z));
+        // y is the same design as x: it follows, with its own supported mass.
+        QVERIFY(axisDesign(dragged, Axis::Y).added == dragged.axes.at(Axis::X).design.added);
+        QCOMPARE(axisDesign(dragged, Axis::Y).payload.mass, 53.0);
+
+        // Undo from another tab goes back to x and restores it.
+        QVERIFY(clickTab(w, "z"));
+        QTRY_VERIFY(project->currentAxis() == Axis::Z);
+        QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier);
+        QTRY_VERIFY(project->currentAxis() == Axis::X);
+        QVERIFY(*project->multiAxisProject() == created);
+        QTest::keyClick(&w, Qt::Key_Y, Qt::ControlModifier);
+        QVERIFY(*project->multiAxisProject() == dragged);
+
+        // Remove axis y from the Axes menu, undo it.
+        QVERIFY(clickTab(w, "y"));
+        QTRY_VERIFY(project->currentAxis() == Axis::Y);
+        QVERIFY(chooseMenu(w, {"Axes", "Remove axis shown"}));
+        QTRY_COMPARE(tabs->count(), 2);
+        QVERIFY(project->multiAxisProject()->stack == (std::vector<Axis>{Axis::X, Axis::Z}));
+        QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier);
+        QTRY_COMPARE(tabs->count(), 3);
+        QVERIFY(*project->multiAxisProject() == dragged);
+
+        // The autosave holds every axis.
+        const ProjectDocument autosaved = ProjectFile::fromJson(project->toBytes(), "autosave");
+        QVERIFY(autosaved.multiAxis && *autosaved.multiAxis == dragged);
+
+        // Save, reopen: identical.
+        QVERIFY(clickTab(w, "z"));
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString path = dir.filePath("table.isolab");
+        QVERIFY(w.saveTo(path, true));
+        QVERIFY(!project->isDirty());
+        QVERIFY(w.openFile(path, true));
+        QVERIFY(project->isMultiAxis());
+        QCOMPARE(tabs->count(), 3);
+        QVERIFY(*project->multiAxisProject() == dragged);
+        QCOMPARE(project->toBytes(), ProjectFile::toJson(ProjectFile::read(path)));
+    }
+
+    void addAnAxisToAOneAxisDesign() {
+        MainWindow w;
+        QVERIFY(windowfixture::showExample(w, windowfixture::kWorkbench,
+                                           "example:horizontal-pendulum"));
+        Project* project = w.project();
+        const Design before = project->committedDesign();
+        QVERIFY(chooseMenu(w, {"Axes", "Add axis z"}));
+        QTRY_VERIFY(project->isMultiAxis());
+        QCOMPARE(w.axisTabs()->tabBar()->count(), 2);
+        QVERIFY(project->currentAxis() == Axis::Z);
+        QVERIFY(project->design().payload.orientation == Orientation::Vertical);
+        QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier);
+        QTRY_VERIFY(!project->isMultiAxis());
+        QVERIFY(project->committedDesign() == before);
+        QVERIFY(!w.axisTabs()->isVisible());
+    }
+};
+
+QTEST_MAIN(TestMultiAxisGui)
+#include "test_multiaxis_gui.moc"
