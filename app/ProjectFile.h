@@ -22,12 +22,12 @@ struct ProjectDocument {
     /// The design; in a multi-axis project the effective design of its first axis (z, x, y
     /// order), which `multiAxis` holds with the others.
     Design design;
-    /// Set for a version-2 multi-axis file (`axes`, `stack`); empty for a one-axis file. When
-    /// set, the writer writes it (and not `design`).
-    std::optional<MultiAxisDesign> multiAxis;
     QJsonObject view;     ///< GUI view state ("view" key), kept verbatim
     QStringList warnings; ///< unknown keys kept, migrations applied, …
     QString sourceName;   ///< the path or "example:NAME" it was read from
+    /// Set for a version-2 multi-axis file (`axes`, `stack`); empty for a one-axis file. When
+    /// set, the writer writes it (and not `design`).
+    std::optional<MultiAxisDesign> multiAxis = std::nullopt;
 };
 
 /// A file that cannot be read or written. what() is one line: "FILE: PATH: reason".
