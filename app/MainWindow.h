@@ -20,6 +20,7 @@ class DesignTreeDock;
 class ParameterDock;
 class AnalysisDocks;
 class StudiesDock;
+class AxisTabs;
 struct CheapResults;
 
 class MainWindow : public QMainWindow {
@@ -40,6 +41,7 @@ public:
     Autosave* autosave() const { return m_autosave; }
     AnalysisDocks* analysisDocks() const { return m_analysis; }
     StudiesDock* studiesDock() const { return m_studies; }
+    AxisTabs* axisTabs() const { return m_axisTabs; }
 
     /// Opens a file or "example:NAME"; shows an error box (or returns false quietly in tests).
     bool openFile(const QString& pathOrExample, bool quiet = false);
@@ -64,6 +66,7 @@ private:
     void open();
     void revert();
     void newEmpty();
+    void newMultiAxis();
     void addRecent(const QString& path);
     void rebuildRecentMenu();
     void buildExportMenus(QMenu* file);
@@ -81,6 +84,7 @@ private:
     ParameterDock* m_params;
     AnalysisDocks* m_analysis = nullptr;
     StudiesDock* m_studies = nullptr;
+    AxisTabs* m_axisTabs = nullptr;
     QMenu* m_recentMenu = nullptr;
     QMenu* m_viewMenu = nullptr;
     QLabel* m_statusFn = nullptr;
