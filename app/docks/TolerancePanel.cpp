@@ -246,13 +246,9 @@ void TolerancePanel::showStudy() {
     if (!sum.worst.empty())
         text += tr(". Worst: sample %1").arg(sum.worst.front());
     m_status->setText(text);
-    std::vector<double> fn, peak;
-    for (const auto& x : s.samples) {
-        if (x.stable && x.fnHz)
-            fn.push_back(*x.fnHz);
-        if (x.stable && x.peakT)
-            peak.push_back(*x.peakT);
-    }
+    const StableFigures stable = stableFigures(s.samples);
+    const std::vector<double>& fn = stable.fnHz;
+    const std::vector<double>& peak = stable.peakT;
     drawHistogram(m_fnPlot, fn, tr("Natural frequency fn (Hz), stable samples"));
     drawHistogram(m_peakPlot, peak,
                   s.options.metrics.harmonicBalance ? tr("Peak transmissibility, stable samples")

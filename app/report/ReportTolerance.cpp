@@ -96,13 +96,9 @@ void appendToleranceFigures(std::vector<Figure>& figures, const ReportData& d, i
     if (!d.options.tolerance)
         return;
     const ToleranceStudy& s = *d.options.tolerance;
-    std::vector<double> fn, peak;
-    for (const auto& x : s.samples) {
-        if (x.stable && x.fnHz)
-            fn.push_back(*x.fnHz);
-        if (x.stable && x.peakT)
-            peak.push_back(*x.peakT);
-    }
+    const StableFigures stable = stableFigures(s.samples);
+    const std::vector<double>& fn = stable.fnHz;
+    const std::vector<double>& peak = stable.peakT;
     const QString fraction = QString::number(s.summary.stableFraction, 'f', 3);
     figures.push_back(histogram(
         fn, QObject::tr("Natural frequency fn (Hz)"),

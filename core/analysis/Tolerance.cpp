@@ -358,6 +358,17 @@ double percentileSorted(const std::vector<double>& sorted, double p) {
     return sorted[lo] + (h - double(lo)) * (sorted[lo + 1] - sorted[lo]);
 }
 
+StableFigures stableFigures(const std::vector<ToleranceSample>& samples) {
+    StableFigures f;
+    for (const ToleranceSample& x : samples) {
+        if (x.stable && x.fnHz)
+            f.fnHz.push_back(*x.fnHz);
+        if (x.stable && x.peakT)
+            f.peakT.push_back(*x.peakT);
+    }
+    return f;
+}
+
 ToleranceSummary summarizeTolerance(std::vector<ToleranceSample> samples) {
     std::stable_sort(samples.begin(), samples.end(),
                      [](const auto& a, const auto& b) { return a.index < b.index; });

@@ -137,6 +137,13 @@ ToleranceResult runTolerance(const Design& design, const ToleranceOptions& optio
 /// summarise exactly as the unsharded run.
 ToleranceSummary summarizeTolerance(std::vector<ToleranceSample> samples);
 
+/// fn and peak T of the stable samples that have them, in the samples' order: what the
+/// histograms of the Tolerance page and of the report show.
+struct StableFigures {
+    std::vector<double> fnHz, peakT;
+};
+StableFigures stableFigures(const std::vector<ToleranceSample>& samples);
+
 /// Linear-interpolation percentile (p in [0, 1]) of ascending values (numpy's default).
 double percentileSorted(const std::vector<double>& sorted, double p);
 

@@ -56,6 +56,18 @@ ToleranceOptions stiffnessStudy(double sdPercent, std::int64_t n, std::uint64_t 
 class TestTolerance : public QObject {
     Q_OBJECT
 private slots:
+    // The histograms' values: stable samples only, each figure where it exists, in order.
+    void stableFigures_skipUnstableAndMissing() {
+        std::vector<ToleranceSample> v(4);
+        v[0].stable = true, v[0].fnHz = 1.0, v[0].peakT = 5.0;
+        v[1].stable = false, v[1].fnHz = 2.0, v[1].peakT = 6.0; // (not stable: left out)
+        v[2].stable = true, v[2].fnHz = 3.0;                     // no peak T
+        v[3].built = false;
+        const StableFigures f = stableFigures(v);
+        QCOMPARE(f.fnHz, (std::vector<double>{1.0, 3.0}));
+        QCOMPARE(f.peakT, (std::vector<double>{5.0}));
+    }
+
     void distributions_parseAndPrint() {
         const Distribution n = parseDistribution("normal:3%");
         QCOMPARE(n.kind, Distribution::Kind::Normal);
