@@ -14,8 +14,8 @@ void appendNumber(QByteArray& out, double v) {
         out += "null";
         return;
     }
-    if (v == 0) {
-        out += std::signbit(v) ? "-0" : "0";
+    if (v == 0) { // -0 too: a reader takes "-0" for the integer 0, so the sign cannot round trip
+        out += "0";
         return;
     }
     char buf[64];

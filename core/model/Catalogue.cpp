@@ -81,8 +81,10 @@ ElementData defaultElement(std::string_view type) {
         e.numbers[p.key] = p.initialValue();
     for (const auto& c : t->choices)
         e.choices[c.key] = c.defaultValue;
-    if (type == "linear_spring")
+    if (type == "linear_spring") { // the preload is solved; a number beside it is not saved
         e.balance.insert("preload");
+        e.numbers.erase("preload");
+    }
     if (type == "series") {
         e.children.push_back(defaultElement("linear_spring"));
         e.children.back().balance.clear();

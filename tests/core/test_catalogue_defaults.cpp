@@ -10,6 +10,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 
 using namespace isolab;
@@ -132,9 +133,27 @@ private slots:
     void balanceIsNotFilled() {
         // A "balance" parameter is solved, not defaulted: withDefaults leaves it out.
         ElementData s = defaultElement("linear_spring");
-        s.numbers.erase("preload");
         QVERIFY(s.balance.count("preload"));
         QVERIFY(!withDefaults(s).numbers.count("preload"));
+    }
+
+    void defaultElementsHoldNoNumberBesideBalance() {
+        // A number beside "balance" is not saved (the file says "balance"), so a new element
+        // that had one came back from its file as another design (the monkey, seed 13).
+        std::function<void(const ElementData&, const std::string&)> check =
+            [&](const ElementData& e, const std::string& where) {
+                for (const auto& key : e.balance)
+                    QVERIFY2(!e.numbers.count(key), (where + "." + key).c_str());
+                for (std::size_t i = 0; i < e.children.size(); ++i)
+                    check(e.children[i], where + ".elements[" + std::to_string(i) + "]");
+            };
+        int balanced = 0;
+        for (const ElementType& t : elementCatalogue()) {
+            const ElementData e = defaultElement(t.type);
+            balanced += static_cast<int>(e.balance.size());
+            check(e, t.type);
+        }
+        QVERIFY(balanced >= 1); // linear_spring's preload at least
     }
 };
 
