@@ -5,18 +5,56 @@
 
 #include "ProjectFile.h"
 #include "commands/SetParameterCommand.h"
+#include "model/BalanceFix.hpp"
+#include "model/ElementDefaults.hpp"
+#include "model/Model.hpp"
 
 #include <QUndoStack>
 
 namespace isolab {
 namespace {
 
-/// The starting design of a new axis: a horizontal one for x and y.
+/// `view.axis`: the axis shown when the file was saved (GUI state, like the rest of "view").
+const QString kViewAxis = QStringLiteral("axis");
+
+bool builds(const Design& d) {
+    try {
+        Model::build(d);
+        return true;
+    } catch (const DesignError&) {
+        return false;
+    }
+}
+
+/// The starting design of a new axis: the shown one turned horizontal for x and y. It must
+/// build, or the saved project could not be opened again (the monkey, seed 17: a horizontal
+/// Euler spring has no load to balance). Else the balanced values fixed as solved; else the
+/// starter design (a spring), turned the same way.
 Design newAxisDesign(const Design& from, Axis a) {
+    const Orientation o = a == Axis::Z ? Orientation::Vertical : Orientation::Horizontal;
     Design d = from;
-    d.payload.orientation = a == Axis::Z ? Orientation::Vertical : Orientation::Horizontal;
+    d.payload.orientation = o;
     d.extra.clear();
-    return d;
+    if (builds(d))
+        return d;
+    try {
+        const Design solved = Model::build(from).design();
+        Design fixed = d;
+        for (auto* list : {&fixed.original, &fixed.added}) {
+            const auto& solvedList = list == &fixed.original ? solved.original : solved.added;
+            for (std::size_t i = 0; i < list->size(); ++i)
+                fixBalance((*list)[i], i < solvedList.size() ? &solvedList[i] : nullptr);
+        }
+        if (builds(fixed))
+            return fixed;
+    } catch (const DesignError&) {
+    }
+    Design starter = starterDesign(from.title);
+    starter.payload.mass = from.payload.mass;
+    starter.payload.orientation = o;
+    starter.description = from.description;
+    starter.gravity = from.gravity;
+    return starter;
 }
 
 } // namespace
@@ -60,6 +98,11 @@ ProjectDocument Project::document() const {
     doc.design = m_design;
     doc.multiAxis = multiAxisProject();
     doc.view = m_view;
+    // The axis shown comes back on open; the first axis (shown by default) is not written, so a
+    // file saved as opened keeps its bytes.
+    doc.view.remove(kViewAxis);
+    if (m_multi && m_axis != axesOf(*m_multi).front())
+        doc.view.insert(kViewAxis, QString::fromUtf8(toString(m_axis).data()));
     return doc;
 }
 
@@ -139,7 +182,8 @@ void Project::resetDocument(const ProjectDocument& doc, const QString& path) {
     if (doc.multiAxis && doc.multiAxis->axes.size() > 1) {
         m_multi = doc.multiAxis;
         shareValues(*m_multi);
-        m_axis = axesOf(*m_multi).front();
+        const auto shown = axisFromString(doc.view.value(kViewAxis).toString().toStdString());
+        m_axis = shown && m_multi->axes.count(*shown) ? *shown : axesOf(*m_multi).front();
         m_design = axisDesign(*m_multi, m_axis);
         emit axesChanged();
         emit designChanged();

@@ -7,6 +7,7 @@
 #include "Project.h"
 #include "ProjectFile.h"
 #include "WindowFixture.h"
+#include "model/Model.hpp"
 
 #include <QLabel>
 #include <QMenu>
@@ -145,6 +146,19 @@ private slots:
         QCOMPARE(tabs->count(), 3);
         QVERIFY(*project->multiAxisProject() == dragged);
         QCOMPARE(project->toBytes(), ProjectFile::toJson(ProjectFile::read(path)));
+        QVERIFY(!ProjectFile::read(path).view.contains("axis")); // z, the first: not written
+
+        // Saved on the x tab, it opens on the x tab (the monkey: it came back showing z).
+        QVERIFY(clickTab(w, "x"));
+        QTRY_VERIFY(project->currentAxis() == Axis::X);
+        const Design shown = project->committedDesign();
+        QVERIFY(w.saveTo(path, true));
+        QCOMPARE(ProjectFile::read(path).view.value("axis").toString(), QString("x"));
+        QVERIFY(w.openFile(path, true));
+        QVERIFY(project->currentAxis() == Axis::X);
+        QTRY_COMPARE(tabs->tabData(tabs->currentIndex()).toString(), QString("x"));
+        QVERIFY(project->committedDesign() == shown);
+        QVERIFY(*project->multiAxisProject() == dragged);
     }
 
     void addAnAxisToAOneAxisDesign() {
@@ -162,6 +176,35 @@ private slots:
         QTRY_VERIFY(!project->isMultiAxis());
         QVERIFY(project->committedDesign() == before);
         QVERIFY(!w.axisTabs()->isVisible());
+    }
+
+    void everyExampleTakesEveryAxisAndOpensAgain() {
+        // A new axis starts from the shown design turned; it must build, or the file would not
+        // open again (the monkey, seed 17: euler-spring's balanced precompression has no load
+        // to carry on a horizontal axis).
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        for (const QString& name : ProjectFile::exampleNames()) {
+            Project project;
+            project.open("example:" + name);
+            for (const Axis a : allAxes())
+                project.addAxis(a); // false for the axes it has
+            QVERIFY2(project.isMultiAxis(), qPrintable(name));
+            for (const Axis a : project.axes()) {
+                QString why;
+                try {
+                    Model::build(axisDesign(*project.multiAxisProject(), a));
+                } catch (const DesignError& e) {
+                    why = QString::fromUtf8(e.what());
+                }
+                QVERIFY2(why.isEmpty(), qPrintable(name + " axis " + toString(a).data() + ": " + why));
+            }
+            const QString path = dir.filePath(name + ".isolab");
+            project.save(path);
+            const ProjectDocument back = ProjectFile::read(path); // throws if it cannot be read
+            QVERIFY2(back.multiAxis && *back.multiAxis == *project.multiAxisProject(),
+                     qPrintable(name));
+        }
     }
 };
 
