@@ -237,7 +237,7 @@ void OptimisePanel::refreshPaths() {
         return;
     const Design& d = m_project->committedDesign();
     QStringList paths;
-    for (const auto& p : parameterPaths(d))
+    for (const auto& p : continuousParameterPaths(d))
         paths << QString::fromStdString(p);
     QStringList shown;
     for (int i = 0; i < m_paramCombo->count(); ++i)

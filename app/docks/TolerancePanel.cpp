@@ -36,7 +36,7 @@ QComboBox* pathCombo(QTableWidget* t, int row) {
 void fillPaths(QComboBox* box, const Design& d, const QString& keep) {
     const QSignalBlocker block(box);
     box->clear();
-    for (const auto& p : parameterPaths(d))
+    for (const auto& p : continuousParameterPaths(d))
         box->addItem(QString::fromStdString(p));
     const int i = box->findText(keep);
     if (i >= 0)

@@ -244,7 +244,10 @@ void checkProblem(const Design& design, const OptimizeProblem& p) {
     if (p.parameters.empty())
         throw OptimizeSpecError("no parameter to vary (--vary PATH=LO:HI)");
     for (const auto& par : p.parameters) {
-        (void)getParameter(design, par.path); // throws DesignError naming the path
+        // Throws DesignError naming the path; COBYLA moves continuously, a count cannot.
+        if (describeParameter(design, par.path).wholeNumber)
+            throw OptimizeSpecError(par.path + ": takes whole numbers only, so the optimiser "
+                                               "cannot vary it (optimise each value in turn)");
         if (!std::isfinite(par.lo) || !std::isfinite(par.hi) || !(par.lo < par.hi))
             throw OptimizeSpecError(par.path + ": the bounds must be finite with LO < HI, got " +
                                     fmt(par.lo) + ":" + fmt(par.hi));

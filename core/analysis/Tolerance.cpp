@@ -265,7 +265,10 @@ void validateTolerance(const Design& design, const ToleranceOptions& options) {
     for (const auto& p : options.vary) {
         if (!seen.insert(p.path).second)
             throw DesignError(p.path, "varied twice");
-        (void)getParameter(design, p.path); // DesignError for a path that names nothing
+        // DesignError for a path that names nothing; a count drawn at 1.99 is no design.
+        if (describeParameter(design, p.path).wholeNumber)
+            throw DesignError(p.path, "takes whole numbers only, so it cannot vary by a "
+                                      "tolerance (study each value as a design of its own)");
         const Distribution& d = p.distribution;
         if (d.kind == Distribution::Kind::Uniform &&
             (!std::isfinite(d.a) || !std::isfinite(d.b) || !(d.a < d.b)))

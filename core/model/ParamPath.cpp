@@ -151,6 +151,7 @@ ParameterDescription describeParameter(const Design& d, const std::string& path)
         out.quantity = f->quantity;
         out.inQUnits = f->inQUnits;
         out.unit = f->unitFor(d.payload.coordinate);
+        out.wholeNumber = f->kind == FieldKind::Integer;
         return out;
     }
     Design copy = d;
@@ -176,6 +177,7 @@ ParameterDescription describeParameter(const Design& d, const std::string& path)
         const ParamSpec* spec = t->param(key);
         out.label = spec->label;
         out.quantity = spec->quantity;
+        out.wholeNumber = spec->integer;
         if (spec->quantity == Quantity::Coefficient)
             out.unit = spec->unit;
     } else if (parts->rest == "center") {
@@ -185,6 +187,14 @@ ParameterDescription describeParameter(const Design& d, const std::string& path)
     } else {
         out.label = "Constant " + parts->rest.substr(10); // "constants.k"
     }
+    return out;
+}
+
+std::vector<std::string> continuousParameterPaths(const Design& d) {
+    std::vector<std::string> out;
+    for (auto& p : parameterPaths(d))
+        if (!describeParameter(d, p).wholeNumber)
+            out.push_back(std::move(p));
     return out;
 }
 

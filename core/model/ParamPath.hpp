@@ -23,6 +23,9 @@ void setBalance(Design& d, const std::string& path);
 bool isBalanced(const Design& d, const std::string& path);
 /// Every numeric parameter path of the design (for pickers).
 std::vector<std::string> parameterPaths(const Design& d);
+/// The parameterPaths a study can vary continuously (optimisation, tolerance): all but the
+/// whole-number ones (a count).
+std::vector<std::string> continuousParameterPaths(const Design& d);
 
 /// What a person calls the parameter at a path, for undo texts and messages.
 struct ParameterDescription {
@@ -34,6 +37,8 @@ struct ParameterDescription {
     bool inQUnits = false; ///< a position along q (range, operating point, centre, amplitude)
     /// SI unit text when `quantity` gives none ("Hz", "N·s/m", a coefficient's unit)
     std::string unit;
+    /// Only whole values are valid (a count, harmonics, points): a study cannot vary it.
+    bool wholeNumber = false;
 };
 /// Describes the parameter at path; throws DesignError when the path names nothing numeric.
 ParameterDescription describeParameter(const Design& d, const std::string& path);

@@ -256,6 +256,14 @@ private slots:
         QVERIFY_THROWS_EXCEPTION(OptimizeSpecError, optimizeDesign(d, p));
         p.parameters.clear();
         QVERIFY_THROWS_EXCEPTION(OptimizeSpecError, checkProblem(d, p));
+        p = fnProblem(1000, 3000, 0.8);
+        p.parameters[0] = {"added[0].count", 1, 4}; // a whole number: COBYLA would try 1.99
+        try {
+            checkProblem(d, p);
+            QFAIL("a whole-number parameter was accepted");
+        } catch (const OptimizeSpecError& e) {
+            QVERIFY2(std::string(e.what()).rfind("added[0].count:", 0) == 0, e.what());
+        }
     }
 
     void unbuildable_isAViolation() {

@@ -300,6 +300,26 @@ private slots:
         o = stiffnessStudy(3, 10);
         o.vary[0].path = "operating_point"; // 0: a percentage of it varies nothing
         expectError(o, "operating_point");
+        o = stiffnessStudy(3, 10);
+        o.vary[0].path = "added[0].count"; // 2 springs drawn as 1.99 is no design (the monkey)
+        expectError(o, "added[0].count");
+        o.vary[0].path = "excitation.points";
+        expectError(o, "excitation.points");
+    }
+
+    void continuousPaths_leaveOutWholeNumbers() {
+        const Design d = test::driverSeat();
+        const std::vector<std::string> all = parameterPaths(d), cont = continuousParameterPaths(d);
+        auto has = [](const std::vector<std::string>& v, const char* p) {
+            return std::find(v.begin(), v.end(), p) != v.end();
+        };
+        QVERIFY(has(all, "added[0].count"));
+        QVERIFY(!has(cont, "added[0].count"));
+        QVERIFY(has(cont, "added[0].stiffness"));
+        std::size_t whole = 0;
+        for (const auto& p : all)
+            whole += describeParameter(d, p).wholeNumber ? 1 : 0;
+        QCOMPARE(cont.size() + whole, all.size());
     }
 
     void harmonicBalance_givesPeakAndJump() {
