@@ -312,7 +312,9 @@ void AnalysisDocks::updateFree() {
     double qOriginal = 0;
     QString reason;
     try {
-        combined = freeResponse(model, st, initial);
+        // Computed while the user waits: a step budget (~0.1 s) instead of the core's minute.
+        constexpr long kInteractiveSteps = 100'000;
+        combined = freeResponse(model, st, initial, 0, 2000, {}, kInteractiveSteps);
         // The same duration for both, so the periods compare on one time axis.
         const double duration = combined->t.empty() ? 0 : combined->t.back();
         if (model.hasAdded()) {
@@ -321,7 +323,7 @@ void AnalysisDocks::updateFree() {
             const Model m = Model::build(alone);
             const StaticResult so = analyzeStatics(m);
             if (so.operatingPoint) {
-                original = freeResponse(m, so, initial, duration);
+                original = freeResponse(m, so, initial, duration, 2000, {}, kInteractiveSteps);
                 qOriginal = so.operatingPoint->q;
             } else {
                 reason = tr("original alone: %1").arg(QString::fromStdString(so.operatingPointReason));

@@ -111,10 +111,13 @@ struct FreeResponse {
     std::string reason;
 };
 
-/// Free response from q(0) = q_op + initial, q'(0) = 0, over `duration` seconds (0: ten linear
-/// periods), sampled at `samples` points. Uses the full nonlinear A(q) and F(q).
+/// Free response from q(0) = q_op + initial, q'(0) = 0, over `duration` seconds (0: about ten
+/// periods at this amplitude), sampled at `samples` points. Uses the full nonlinear A(q) and
+/// F(q). It stops with Status::Timeout after `maxSteps` integration steps (the GUI computes it
+/// while the user waits) or a minute.
 FreeResponse freeResponse(const Model& model, const StaticResult& statics, double initial,
-                          double duration = 0, int samples = 2000, const Progress& progress = {});
+                          double duration = 0, int samples = 2000, const Progress& progress = {},
+                          long maxSteps = 50'000'000);
 
 const char* toString(FrfMethod m);
 

@@ -60,7 +60,8 @@ std::string seconds(double t) { return formatNumber(t, 4) + " s"; }
 } // namespace
 
 FreeResponse freeResponse(const Model& model, const StaticResult& statics, double initial,
-                          double duration, int samples, const Progress& progress) {
+                          double duration, int samples, const Progress& progress,
+                          long maxSteps) {
     FreeResponse r;
     if (!requireOperatingPoint(statics, r))
         return r;
@@ -74,11 +75,18 @@ FreeResponse freeResponse(const Model& model, const StaticResult& statics, doubl
     }
     samples = std::max(samples, 2);
     if (!(duration > 0)) {
-        // Ten linear periods; for a quartic (K = 0) well, the secant stiffness to q0 instead.
+        // About ten periods at this amplitude: the linear stiffness, or the secant stiffness to
+        // q0 when that is stiffer. A nearly flat well (K → 0) with a hardening term oscillates
+        // far faster than its linear period: ten of those were 10⁵ s and a GUI that froze
+        // (the monkey, seed 15).
         double K = op.stiffness;
-        if (!(K > 0) && initial != 0)
-            K = 2 * (model.energy(Group::Total, q0) - model.energy(Group::Total, op.q)) /
+        if (initial != 0) {
+            const double secant =
+                2 * (model.energy(Group::Total, q0) - model.energy(Group::Total, op.q)) /
                 (initial * initial);
+            if (std::isfinite(secant) && !(secant <= K))
+                K = secant;
+        }
         duration = K > 0 ? 10 * 2 * std::numbers::pi * std::sqrt(op.inertia / K) : 10.0;
     }
     // An amplitude far below the force's round-off (a typed 1e-303) would drive the step size to
@@ -153,11 +161,17 @@ FreeResponse freeResponse(const Model& model, const StaticResult& statics, doubl
             }
             if ((++steps & 255) == 0) {
                 progress(std::min(1.0, tb / duration));
-                if (std::chrono::steady_clock::now() > deadline || steps > 50'000'000) {
+                if (std::chrono::steady_clock::now() > deadline) {
                     r.status = Status::Timeout;
                     r.reason = "stopped at t = " + seconds(tb);
                     break;
                 }
+            }
+            if (steps >= maxSteps) {
+                r.status = Status::Timeout;
+                r.reason = "stopped after " + std::to_string(steps) + " steps at t = " +
+                           seconds(tb);
+                break;
             }
         }
     } catch (const std::exception& e) {

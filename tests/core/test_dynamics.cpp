@@ -349,6 +349,40 @@ private slots:
         }
     }
 
+    /// A nearly flat well with a hardening term (k1 → 0, k3 > 0) oscillates at its amplitude,
+    /// not at its linear period: ten "linear periods" were 10⁵ s of stepping in the GUI thread
+    /// (the monkey, seed 15). The automatic duration now spans ~10 periods at the amplitude;
+    /// the period against the closed form of m q'' + k3 q³ = 0: T = 4√2 I / (a √(k3/m)),
+    /// I = ∫₀¹ du/√(1 − u⁴) = Γ(1/4)²/(4√(2π)).
+    void hardeningFlatWellGetsTenPeriodsAtItsAmplitude() {
+        const double m = 10, k3 = 1e7, a = 0.01, k1 = 1e-9 * k3 * a * a;
+        Design d;
+        d.payload.mass = m;
+        d.gravity = 0;
+        d.payload.orientation = Orientation::Horizontal;
+        d.range = {-0.05, 0.05};
+        ElementData poly;
+        poly.type = "polynomial";
+        poly.numbers = {{"k1", k1}, {"k3", k3}};
+        d.original = {poly};
+        const Model model = Model::build(d);
+        const StaticResult st = handStatics(model);
+        QVERIFY(st.operatingPoint);
+        const FreeResponse fr = freeResponse(model, st, a);
+        QCOMPARE(fr.status, Status::Ok);
+        QVERIFY(fr.periodS);
+        const double I = std::pow(std::tgamma(0.25), 2) / (4 * std::sqrt(2 * kPi));
+        const double T = 4 * std::sqrt(2.0) * I / (a * std::sqrt(k3 / m));
+        qInfo("quartic well: period %.9f s, closed form %.9f s, duration %.3f s = %.1f periods",
+              *fr.periodS, T, fr.t.back(), fr.t.back() / T);
+        QVERIFY(std::abs(*fr.periodS / T - 1) < 1e-5);
+        QVERIFY(fr.t.back() / T > 8 && fr.t.back() / T < 15);
+        // The step budget stops a long request with a reason instead of a frozen window.
+        const FreeResponse cut = freeResponse(model, st, a, 1000 * T, 2000, {}, 500);
+        QCOMPARE(cut.status, Status::Timeout);
+        QVERIFY2(cut.reason.find("after 500 steps") != std::string::npos, cut.reason.c_str());
+    }
+
     /// The GUI monkey (seed 13, its CTest run) found a free response with a typed initial
     /// displacement of 1e-303 stepping at 1e-9 s for minutes in the GUI thread (the design it had
     /// edited into is not rebuilt here; the monkey run is the regression). Here: such a request
