@@ -223,6 +223,7 @@ private:
             return true;
         const QString path = QStringLiteral("%1/monkey-%2.isolab").arg(m_dir).arg(m_events);
         const Design before = m_w.project()->committedDesign();
+        const QByteArray beforeJson = documentJson();
         if (!m_w.saveTo(path, true))
             return true; // a design that cannot be saved stays open and dirty (tested elsewhere)
         if (!m_w.openFile(path, true)) {
@@ -238,11 +239,43 @@ private:
             return false;
         }
         ++m_roundTrips;
+        // The whole document (every axis of a multi-axis project), then the design shown.
+        const QByteArray afterJson = documentJson();
+        if (afterJson != beforeJson) {
+            *failure = QStringLiteral("%1 did not come back as it was saved: %2")
+                           .arg(path, firstDifference(beforeJson, afterJson));
+            return false;
+        }
         if (!(m_w.project()->committedDesign() == before)) {
-            *failure = QStringLiteral("%1 did not come back as it was saved").arg(path);
+            ProjectDocument a, b;
+            a.design = before;
+            b.design = m_w.project()->committedDesign();
+            *failure = QStringLiteral("%1 came back showing another design than was saved: %2")
+                           .arg(path, firstDifference(ProjectFile::toJson(a),
+                                                      ProjectFile::toJson(b)));
             return false;
         }
         return true;
+    }
+
+    QByteArray documentJson() const {
+        ProjectDocument doc;
+        doc.design = m_w.project()->committedDesign();
+        doc.multiAxis = m_w.project()->multiAxisProject();
+        return ProjectFile::toJson(doc);
+    }
+
+    static QString firstDifference(const QByteArray& a, const QByteArray& b) {
+        const QList<QByteArray> la = a.split('\n'), lb = b.split('\n');
+        for (qsizetype i = 0; i < std::max(la.size(), lb.size()); ++i) {
+            const QByteArray x = i < la.size() ? la[i] : "(end)";
+            const QByteArray y = i < lb.size() ? lb[i] : "(end)";
+            if (x != y)
+                return QStringLiteral("line %1: saved %2, opened %3")
+                    .arg(i + 1)
+                    .arg(QString::fromUtf8(x.trimmed()), QString::fromUtf8(y.trimmed()));
+        }
+        return QStringLiteral("the same JSON, but the designs differ (a value JSON cannot hold?)");
     }
 
     MainWindow& m_w;
