@@ -32,6 +32,7 @@ set(ISOLAB_VERSION ${PROJECT_VERSION})
 
 # --- Reliability (issue 10): ISOLAB_SANITIZE / ISOLAB_FUZZ options -------------------------
 include(installer/cmake/Reliability.cmake)
+include(installer/cmake/Precompiled.cmake)
 if(ISOLAB_FUZZ) # a fuzz build has only core, the resources and the fuzz targets
   add_subdirectory(core)
   add_subdirectory(resources)

@@ -4,6 +4,7 @@ file(GLOB_RECURSE ISOLAB_APP_SOURCES CONFIGURE_DEPENDS
 list(REMOVE_ITEM ISOLAB_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(isolab_app STATIC ${ISOLAB_APP_SOURCES})
 set_target_properties(isolab_app PROPERTIES AUTOMOC ON)
+isolab_pch(isolab_app ${ISOLAB_PCH_QT} <QtConcurrent>)
 target_include_directories(isolab_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(isolab_app PUBLIC ISOLAB_VERSION="${ISOLAB_VERSION}")
 target_link_libraries(isolab_app PUBLIC isolab_core isolab_widgets isolab_resources

@@ -24,6 +24,10 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/.." && pwd)"
 build="${ISOLAB_BUILD_DIR:-$root/build}"
 cmd="${1:-}"
+# The sanitizer build (sanitize, monkey with ISOLAB_MONKEY_ASAN=1). -O1 -g1: line tables, so
+# ASan's reports still name file and line; it is CI's second full build, and -O2 -g made it
+# minutes slower.
+asan_cmake=(-DISOLAB_SANITIZE=ON -DISOLAB_BUILD_BENCH=OFF "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG")
 [ $# -gt 0 ] && shift
 
 build_all() {
@@ -53,7 +57,7 @@ case "$cmd" in
     bash "$here/setup.sh"
     asan="${ISOLAB_ASAN_BUILD_DIR:-$root/build-asan}"
     cmake -S "$root" -B "$asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DISOLAB_WERROR=ON \
-      -DISOLAB_SANITIZE=ON -DISOLAB_BUILD_BENCH=OFF
+      "${asan_cmake[@]}"
     cmake --build "$asan" --parallel "$(nproc)"
     cd "$asan"
     # installer_package (cpack of this tree) says nothing about memory safety: not run here.
@@ -83,7 +87,7 @@ case "$cmd" in
     extra=()
     if [ "${ISOLAB_MONKEY_ASAN:-0}" = "1" ]; then
       mbuild="${ISOLAB_ASAN_BUILD_DIR:-$root/build-asan}"
-      extra=(-DISOLAB_SANITIZE=ON -DISOLAB_BUILD_BENCH=OFF)
+      extra=("${asan_cmake[@]}")
     fi
     cmake -S "$root" -B "$mbuild" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "${extra[@]}"
     cmake --build "$mbuild" --parallel "$(nproc)" --target app_test_monkey

@@ -12,6 +12,11 @@ function(isolab_add_tests folder)
       ISOLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
       ISOLAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples"
       ISOLAB_EXE="$<TARGET_FILE:isolab>")
+    if("${ARGV1}" STREQUAL "isolab_core")
+      isolab_test_pch(${target} core <QtTest> <Eigen/Dense> ${ISOLAB_PCH_STD})
+    else()
+      isolab_test_pch(${target} ${ARGV1} <QtTest> ${ISOLAB_PCH_QT})
+    endif()
     add_test(NAME ${target} COMMAND ${target})
     set_tests_properties(${target} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)
   endforeach()
@@ -20,6 +25,8 @@ endfunction()
 isolab_add_tests(core isolab_core)
 # The fast stepped sine is checked on the bundled examples, read through the app's project file.
 target_link_libraries(core_test_dynamics_speed PRIVATE isolab_app)
+# The app's definitions (QT_WIDGETS_LIB) would not match the core tests' precompiled header.
+set_target_properties(core_test_dynamics_speed PROPERTIES DISABLE_PRECOMPILE_HEADERS ON)
 isolab_add_tests(app isolab_app)
 isolab_add_tests(widgets isolab_widgets)
 isolab_add_tests(cli isolab_app)
