@@ -38,6 +38,10 @@ AxisTabs::AxisTabs(Project* project, QWidget* parent)
     m_summary->setToolTip(tr("3-D summary, linear at each axis's operating point: the mass the "
                              "axis carries, fn, stability, peak transmissibility, isolation "
                              "onset, and T at the axis's lowest excitation frequency (f_min)"));
+    m_summary->setWordWrap(true);
+    m_summary->setMargin(4);
+    // The summary lives in the Results dock (MainWindow places it) with the other numbers;
+    // until then, and in a window without that dock, under the tabs.
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 2, 4, 2);
     layout->setSpacing(2);
@@ -72,6 +76,7 @@ void AxisTabs::rebuild() {
     }
     m_rebuilding = false;
     setVisible(m_project->isMultiAxis());
+    m_summary->setVisible(m_project->isMultiAxis());
     updateSummary();
 }
 
@@ -79,33 +84,43 @@ void AxisTabs::updateSummary() {
     if (!m_project->isMultiAxis())
         return;
     const MultiAxisDesign p = *m_project->multiAxisProject();
-    QString rows;
+    // One column per axis, one row per quantity: it fits the Results dock's width.
+    const QString shownStyle = QStringLiteral(" style=\"background-color:#e8f0fe\"");
+    QString head = QStringLiteral("<tr><th></th>");
+    QStringList cells[7];
     for (Axis a : m_project->axes()) {
         // The axis shown as the views show it (a drag previews), the others as committed.
-        Design d = a == m_project->currentAxis() ? m_project->design() : axisDesign(p, a);
+        const bool shown = a == m_project->currentAxis();
+        Design d = shown ? m_project->design() : axisDesign(p, a);
         AxisSummary s;
         try {
             s = summarizeDesign(d);
         } catch (const std::exception& e) {
             s.reason = e.what();
         }
-        const bool shown = a == m_project->currentAxis();
-        rows += QStringLiteral("<tr%1><td><b>%2</b></td><td>%3 kg</td><td>%4</td><td>%5</td>"
-                               "<td>%6</td><td>%7</td><td>%8</td></tr>")
-                    .arg(shown ? QStringLiteral(" style=\"background-color:#e8f0fe\"") : QString(),
-                         axisName(a), QLocale().toString(d.payload.mass, 'g', 5),
-                         num(s.fnHz, QStringLiteral("Hz")),
-                         s.fnHz ? QString::fromUtf8(toString(s.stability)) : tr("unstable"),
-                         num(s.peakTransmissibility), num(s.isolationOnsetHz, QStringLiteral("Hz")))
-                    .arg(num(s.transmissibilityAtExcitation) + " @ " +
-                         num(s.excitationHz, QStringLiteral("Hz")));
+        head += QStringLiteral("<th align=\"right\"%1>%2</th>")
+                    .arg(shown ? shownStyle : QString(), axisName(a));
+        const QString values[7] = {
+            QLocale().toString(d.payload.mass, 'g', 5) + " kg",
+            num(s.fnHz, QStringLiteral("Hz")),
+            s.fnHz ? QString::fromUtf8(toString(s.stability)) : tr("unstable"),
+            num(s.peakTransmissibility),
+            num(s.isolationOnsetHz, QStringLiteral("Hz")),
+            num(s.excitationHz, QStringLiteral("Hz")),
+            num(s.transmissibilityAtExcitation)};
+        for (int r = 0; r < 7; ++r)
+            cells[r] << QStringLiteral("<td align=\"right\"%1>%2</td>")
+                            .arg(shown ? shownStyle : QString(), values[r]);
     }
-    m_summary->setText(
-        tr("<table cellspacing=\"0\" cellpadding=\"2\"><tr><th align=\"left\">Axis</th>"
-           "<th align=\"left\">Mass</th><th align=\"left\">fn</th><th align=\"left\">Stability</th>"
-           "<th align=\"left\">Peak T</th><th align=\"left\">Isolation from</th>"
-           "<th align=\"left\">T(f_min)</th></tr>%1</table>")
-            .arg(rows));
+    const QString labels[7] = {tr("Mass carried"), tr("fn"),         tr("Stability"),
+                               tr("Peak T"),       tr("Isolation from"), tr("f_min"),
+                               tr("T(f_min)")};
+    QString rows = head + QStringLiteral("</tr>");
+    for (int r = 0; r < 7; ++r)
+        rows += QStringLiteral("<tr><td>%1</td>%2</tr>").arg(labels[r], cells[r].join(QString()));
+    m_summary->setText(tr("<b>3-D summary</b> (linear, at each axis's operating point)"
+                          "<table cellspacing=\"0\" cellpadding=\"2\">%1</table>")
+                           .arg(rows));
 }
 
 void AxisTabs::buildMenu(QMenu* menu) {

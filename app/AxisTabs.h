@@ -1,8 +1,8 @@
 #pragma once
 // The axes of a multi-axis project in the workbench (SPEC §5): one tab per axis above the
 // potential editor (the editor, views and drag handles show the axis of the selected tab), the
-// 3-D summary under the tabs (fn, stability, peak T, isolation onset, T at f_min per axis), and
-// the Axes menu (add an axis, remove the one shown: undoable edits). Hidden for a one-axis
+// 3-D summary (fn, stability, peak T, isolation onset, T at f_min per axis; MainWindow puts it
+// at the top of the Results dock), and the Axes menu (add an axis, remove the one shown: undoable edits). Hidden for a one-axis
 // design.
 #include <QWidget>
 

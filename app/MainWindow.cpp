@@ -70,7 +70,7 @@ MainWindow::MainWindow(QWidget* parent, bool askRecovery) : QMainWindow(parent) 
     m_autosave = new Autosave(m_project, this);
 
     m_editor = new PotentialEditor(this);
-    // A multi-axis project: the axis tabs and the 3-D summary above the editor (AxisTabs.h).
+    // A multi-axis project: the axis tabs above the editor, its 3-D summary in the Results dock.
     auto* central = new QWidget(this);
     auto* centralLayout = new QVBoxLayout(central);
     centralLayout->setContentsMargins(0, 0, 0, 0);
@@ -115,8 +115,16 @@ void MainWindow::buildDocks() {
 
     auto* resultsDock = new QDockWidget(tr("Results"), this);
     resultsDock->setObjectName("ResultsDock");
-    m_results = new ResultsPanel(resultsDock);
-    resultsDock->setWidget(m_results);
+    // A multi-axis project's 3-D summary first (every axis at a glance), then the results of
+    // the axis shown.
+    auto* resultsBox = new QWidget(resultsDock);
+    auto* resultsLayout = new QVBoxLayout(resultsBox);
+    resultsLayout->setContentsMargins(0, 0, 0, 0);
+    m_results = new ResultsPanel(resultsBox);
+    resultsLayout->addWidget(m_axisTabs->summaryLabel());
+    resultsLayout->addWidget(m_results);
+    resultsLayout->addStretch(1);
+    resultsDock->setWidget(resultsBox);
     addDockWidget(Qt::RightDockWidgetArea, resultsDock);
 
     auto* forceDock = new QDockWidget(tr("Force & stiffness"), this);
@@ -204,7 +212,8 @@ void MainWindow::buildActions() {
                                                      : m_project->filePath();
         exportReportInteractive(this, m_project->committedDesign(), name,
                                 m_project->displayName(), m_studies->optimise()->lastRun(),
-                                m_studies->tolerance()->lastStudy());
+                                m_studies->tolerance()->lastStudy(),
+                                m_project->multiAxisProject());
     })->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_P));
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);

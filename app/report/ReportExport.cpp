@@ -1,5 +1,6 @@
 #include "report/ReportExport.h"
 
+#include "report/ReportAxes.h"
 #include "report/ReportWriter.h"
 
 #include <QCheckBox>
@@ -41,7 +42,8 @@ QString pdfName(const QString& suggested) {
 QString exportReportInteractive(QWidget* parent, const Design& design,
                                 const QString& suggestedName, const QString& sourceName,
                                 const std::optional<OptimisationRun>& optimisation,
-                                const std::optional<ToleranceStudy>& tolerance) {
+                                const std::optional<ToleranceStudy>& tolerance,
+                                const std::optional<MultiAxisDesign>& multiAxis) {
     QString path = QFileDialog::getSaveFileName(parent, QObject::tr("Export Report"),
                                                 pdfName(suggestedName),
                                                 QObject::tr("PDF documents (*.pdf)"));
@@ -77,21 +79,34 @@ QString exportReportInteractive(QWidget* parent, const Design& design,
         QMetaObject::invokeMethod(dlg, [dlg, v] { dlg->setValue(v); }, Qt::QueuedConnection);
     };
 
-    QFutureWatcher<ReportData> watcher;
+    // A multi-axis project: the 3-D summary and every axis, as `isolab report` writes it.
+    struct Computed {
+        ReportData single;
+        std::optional<MultiAxisReport> multi;
+        bool cancelled() const { return multi ? multi->cancelled : single.cancelled; }
+    };
+    const bool everyAxis = multiAxis && multiAxis->axes.size() > 1;
+    QFutureWatcher<Computed> watcher;
     QEventLoop loop;
-    QObject::connect(&watcher, &QFutureWatcher<ReportData>::finished, &loop, &QEventLoop::quit);
-    watcher.setFuture(QtConcurrent::run(
-        [design, options, progress] { return computeReportData(design, options, progress); }));
+    QObject::connect(&watcher, &QFutureWatcher<Computed>::finished, &loop, &QEventLoop::quit);
+    watcher.setFuture(QtConcurrent::run([design, multiAxis, everyAxis, options, progress] {
+        Computed c;
+        if (everyAxis)
+            c.multi = computeMultiAxisReport(*multiAxis, options, progress);
+        else
+            c.single = computeReportData(design, options, progress);
+        return c;
+    }));
     if (!watcher.isFinished())
         loop.exec();
-    const ReportData data = watcher.result();
-    if (data.cancelled || cancel->load())
+    const Computed data = watcher.result();
+    if (data.cancelled() || cancel->load())
         return {};
 
     dialog.setLabelText(QObject::tr("Writing %1…").arg(QFileInfo(path).fileName()));
     dialog.setCancelButton(nullptr);
     dialog.setValue(999);
-    ReportWriter writer(data);
+    ReportWriter writer = data.multi ? ReportWriter(*data.multi) : ReportWriter(data.single);
     QString error;
     const bool ok = writer.write(path, &error);
     dialog.reset();

@@ -4,6 +4,7 @@
 #include "analysis/Optimize.hpp"
 #include "analysis/Tolerance.hpp"
 #include "model/Design.hpp"
+#include "model/MultiAxis.hpp"
 
 #include <QString>
 
@@ -15,10 +16,12 @@ namespace isolab {
 /// is shown in the report's title block (empty: the suggested name). Returns the PDF written,
 /// or an empty string when cancelled or failed (the user has been told why). `optimisation`:
 /// the session's last optimisation, `tolerance` its last tolerance study, each reported in its
-/// own section.
+/// own section. `multiAxis`: a project of several axes reports them all after a 3-D summary
+/// (`design` is then unused).
 QString exportReportInteractive(QWidget* parent, const Design& design,
                                 const QString& suggestedName, const QString& sourceName = {},
                                 const std::optional<OptimisationRun>& optimisation = {},
-                                const std::optional<ToleranceStudy>& tolerance = {});
+                                const std::optional<ToleranceStudy>& tolerance = {},
+                                const std::optional<MultiAxisDesign>& multiAxis = {});
 
 } // namespace isolab

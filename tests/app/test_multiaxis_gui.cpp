@@ -9,11 +9,18 @@
 #include "WindowFixture.h"
 #include "model/Model.hpp"
 
+#include <QDockWidget>
+#include <QFileDialog>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
+#include <QMessageBox>
+#include <QProcess>
+#include <QStandardPaths>
 #include <QTabBar>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QUndoStack>
 #include <QtTest>
 
@@ -85,6 +92,7 @@ private slots:
         Project* project = w.project();
         QVERIFY(!project->isMultiAxis());
         QVERIFY(!w.axisTabs()->isVisible()); // a one-axis design has no tabs
+        QVERIFY(!w.axisTabs()->summaryLabel()->isVisible()); // nor a 3-D summary
 
         QVERIFY(chooseMenu(w, {"File", "New", "3-D project"}));
         QTRY_VERIFY(project->isMultiAxis());
@@ -93,6 +101,11 @@ private slots:
         QCOMPARE(tabs->count(), 3);
         QVERIFY(project->currentAxis() == Axis::Z);
         QVERIFY(w.axisTabs()->summaryLabel()->text().contains("57 kg")); // x carries 57 kg
+        // The 3-D summary is with the other results, in the Results dock.
+        auto* resultsDock = w.findChild<QDockWidget*>("ResultsDock");
+        QVERIFY(resultsDock && resultsDock->isAncestorOf(w.axisTabs()->summaryLabel()));
+        QVERIFY(w.axisTabs()->summaryLabel()->isVisibleTo(resultsDock));
+        QVERIFY(w.axisTabs()->summaryLabel()->text().contains("3-D summary"));
         const MultiAxisDesign created = *project->multiAxisProject();
 
         // The x tab: the editor shows the horizontal stage with its supported mass.
@@ -176,6 +189,53 @@ private slots:
         QTRY_VERIFY(!project->isMultiAxis());
         QVERIFY(project->committedDesign() == before);
         QVERIFY(!w.axisTabs()->isVisible());
+    }
+
+    void exportReportFromTheMenuCoversEveryAxis() {
+        // File ▸ Export Report on a 3-D project writes what `isolab report` writes: the summary
+        // and every axis, not only the tab shown.
+        if (QStandardPaths::findExecutable("pdftotext").isEmpty())
+            QFAIL("pdftotext (poppler-utils, installed by installer/setup.sh) is needed");
+        MainWindow w;
+        QVERIFY(windowfixture::showExample(w, windowfixture::kWorkbench, "example:3d-table"));
+        QVERIFY(clickTab(w, "x"));
+        QTRY_VERIFY(w.project()->currentAxis() == Axis::X);
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString pdf = dir.filePath("table.pdf");
+        QString told;
+        QTimer answer; // the file dialog, then the "Wrote … (N pages)" box; not the progress
+        answer.setInterval(20);
+        connect(&answer, &QTimer::timeout, [&] {
+            QWidget* modal = QApplication::activeModalWidget();
+            if (auto* dlg = qobject_cast<QFileDialog*>(modal); dlg && dlg->isVisible()) {
+                if (dlg->property("answered").toBool())
+                    return;
+                dlg->setProperty("answered", true);
+                dlg->selectFile(pdf);
+                // Qt's own dialog (offscreen): what a person types into the name field.
+                if (auto* name = dlg->findChild<QLineEdit*>("fileNameEdit"))
+                    name->setText(pdf);
+                QMetaObject::invokeMethod(dlg, "accept", Qt::QueuedConnection);
+            } else if (auto* box = qobject_cast<QMessageBox*>(modal)) {
+                told = box->text();
+                box->close();
+            }
+        });
+        answer.start();
+        QVERIFY(chooseMenu(w, {"File", "Export Report (PDF)…"}));
+        QTRY_VERIFY_WITH_TIMEOUT(!told.isEmpty(), 120000);
+        answer.stop();
+        QVERIFY2(told.startsWith("Wrote"), qPrintable(told));
+        QVERIFY2(QFile::exists(pdf), qPrintable(told));
+        QProcess text;
+        text.start("pdftotext", {"-layout", pdf, "-"});
+        QVERIFY(text.waitForFinished(60000));
+        const QString all = QString::fromUtf8(text.readAllStandardOutput());
+        QVERIFY2(all.contains("3-D summary"), qPrintable(all.left(1500)));
+        const qsizetype z = all.indexOf("Axis z"), x = all.indexOf("Axis x"),
+                        y = all.indexOf("Axis y");
+        QVERIFY2(z > 0 && z < x && x < y, qPrintable(all.left(1500)));
     }
 
     void everyExampleTakesEveryAxisAndOpensAgain() {
