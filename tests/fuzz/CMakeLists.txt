@@ -4,7 +4,7 @@
 # Every source the reader and writer use (a new one added to them must be listed here too:
 # `installer/dev.sh fuzz` fails to link otherwise).
 set(_loader ProjectFile Migrations ProjectReader ProjectReaderElements ProjectWriter MultiAxisFile
-    JsonErrorPath JsonWriter Examples)
+    JsonErrorPath JsonWriter Examples PointsCsv)
 list(TRANSFORM _loader PREPEND ${PROJECT_SOURCE_DIR}/app/)
 list(TRANSFORM _loader APPEND .cpp)
 add_executable(isolab_fuzz_projectfile fuzz_projectfile.cpp ${_loader})
