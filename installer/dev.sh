@@ -87,7 +87,7 @@ case "$cmd" in
     extra=()
     if [ "${ISOLAB_MONKEY_ASAN:-0}" = "1" ]; then
       mbuild="${ISOLAB_ASAN_BUILD_DIR:-$root/build-asan}"
-      extra=("${asan_cmake[@]}")
+      extra=(-DISOLAB_WERROR=ON "${asan_cmake[@]}") # as `sanitize` configures it: no rebuild
     fi
     cmake -S "$root" -B "$mbuild" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "${extra[@]}"
     cmake --build "$mbuild" --parallel "$(nproc)" --target app_test_monkey

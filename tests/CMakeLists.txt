@@ -12,10 +12,11 @@ function(isolab_add_tests folder)
       ISOLAB_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
       ISOLAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples"
       ISOLAB_EXE="$<TARGET_FILE:isolab>")
+    # Not for the seven widget tests: building their header (~18 s, 400 MB) saves no more.
     if("${ARGV1}" STREQUAL "isolab_core")
       isolab_test_pch(${target} core <QtTest> <Eigen/Dense> ${ISOLAB_PCH_STD})
-    else()
-      isolab_test_pch(${target} ${ARGV1} <QtTest> ${ISOLAB_PCH_QT})
+    elseif("${ARGV1}" STREQUAL "isolab_app")
+      isolab_test_pch(${target} app <QtTest> ${ISOLAB_PCH_QT})
     endif()
     add_test(NAME ${target} COMMAND ${target})
     set_tests_properties(${target} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)

@@ -5,9 +5,9 @@
 #   -DISOLAB_PCH=OFF   plain includes (e.g. to check that each file includes what it uses)
 #
 # One precompiled header per kind of target: the Qt libraries compile their own, and every test
-# of a kind (linking isolab_app, isolab_widgets or only isolab_core) reuses the first one's,
-# since they share compile flags and definitions. ccache caches such builds only with
-# `sloppiness = pch_defines,time_macros` in its configuration.
+# of a kind (linking isolab_app or only isolab_core) reuses the first one's, since they share
+# compile flags and definitions. Four headers per build tree, 300–420 MB each. ccache caches
+# such builds only with `sloppiness = pch_defines,time_macros` in its configuration.
 option(ISOLAB_PCH "Precompile the Qt, QCustomPlot, Eigen and standard headers" ON)
 
 set(ISOLAB_PCH_STD <algorithm> <array> <cmath> <functional> <map> <memory> <optional> <set>
