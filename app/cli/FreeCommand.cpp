@@ -14,7 +14,7 @@ QList<OptionSpec> freeOptions() {
     return QList<OptionSpec>{{"--initial", "Q0",
           "initial displacement from the operating point (default: a quarter of the well's "
           "escape amplitude, at most a tenth of the range)"},
-         {"--duration", "S", "seconds to simulate (default: ten linear periods)"},
+         {"--duration", "S", "seconds to simulate (default: about ten periods at the initial amplitude)"},
          {"--samples", "N", "number of samples (default 2000)"}} +
             outputOptions("t, q, v (JSON: also the period and log decrement)");
 }
