@@ -1,5 +1,7 @@
 #include "analysis/ForceField.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace isolab::detail {
@@ -57,6 +59,38 @@ void ForceField::forceStiffness(double q, double& f, double& k) const {
         f = 0.0;
     if (!std::isfinite(k))
         k = 0.0;
+}
+
+} // namespace isolab::detail
+
+namespace isolab::detail {
+
+void ForceField::forceStiffness(const double* q, double* f, double* k, std::size_t n) const {
+    constexpr std::size_t kChunk = 64;
+    std::array<double, kChunk> qc;
+    std::array<bool, kChunk> ok;
+    for (std::size_t i0 = 0; i0 < n; i0 += kChunk) {
+        const std::size_t m = std::min(kChunk, n - i0);
+        for (std::size_t i = 0; i < m; ++i)
+            qc[i] = std::clamp(q[i0 + i], m_bounds.lo, m_bounds.hi);
+        if (m_fit.empty())
+            ok.fill(false);
+        else
+            m_fit.valueAndDerivative(qc.data(), f + i0, k + i0, ok.data(), m);
+        // Then exactly what the one-point forceStiffness does with the fit's answer.
+        for (std::size_t i = 0; i < m; ++i) {
+            double& fi = f[i0 + i];
+            double& ki = k[i0 + i];
+            if (!ok[i])
+                exact(qc[i], fi, ki);
+            if (qc[i] != q[i0 + i])
+                fi += ki * (q[i0 + i] - qc[i]);
+            if (!std::isfinite(fi))
+                fi = 0.0;
+            if (!std::isfinite(ki))
+                ki = 0.0;
+        }
+    }
 }
 
 } // namespace isolab::detail

@@ -91,6 +91,9 @@ HbSystem::HbSystem(const Model& model, const StaticResult& statics, int harmonic
     }
     m_lastY.resize(m_N + 1);
     m_z.resize(m_Ns);
+    m_qc.resize(m_Ns);
+    m_F.resize(m_Ns);
+    m_K.resize(m_Ns);
     m_f.resize(m_Ns);
     m_k.resize(m_Ns);
     m_Cn.resize(2 * m_H + 2);
@@ -119,11 +122,17 @@ bool HbSystem::sample(const Eigen::VectorXd& y) const {
     m_sampled = true;
     m_sampleOk = false;
     m_z.noalias() = m_E * y.head(m_N);
+    for (int j = 0; j < m_Ns; ++j)
+        m_qc[j] = std::clamp(m_qOp + m_L * m_z[j], m_bounds.lo, m_bounds.hi);
+    if (m_field) // all samples at once: the fit's batch runs four recurrences side by side
+        m_field->forceStiffness(m_qc.data(), m_F.data(), m_K.data(),
+                                static_cast<std::size_t>(m_Ns));
+    else
+        for (int j = 0; j < m_Ns; ++j)
+            forceStiffness(m_qc[j], m_F[j], m_K[j]);
     for (int j = 0; j < m_Ns; ++j) {
         const double q = m_qOp + m_L * m_z[j];
-        const double qc = std::clamp(q, m_bounds.lo, m_bounds.hi);
-        double F, K;
-        forceStiffness(qc, F, K);
+        const double qc = m_qc[j], F = m_F[j], K = m_K[j];
         // Outside the well (a Newton iterate may overshoot) the force continues linearly.
         m_f[j] = F - m_fOp + K * (q - qc);
         m_k[j] = K;

@@ -109,6 +109,7 @@ private:
 
     // The last orbit sampled and scratch space (no allocation per call).
     mutable Eigen::VectorXd m_lastY, m_z, m_f, m_k, m_Cn, m_Sn;
+    mutable Eigen::VectorXd m_qc, m_F, m_K; ///< clamped samples, F and K there
     mutable bool m_sampled = false, m_sampleOk = false;
     mutable Eigen::MatrixXd m_Jp, m_Ja;
     mutable Eigen::PartialPivLU<Eigen::MatrixXd> m_luP, m_luA;

@@ -4,6 +4,10 @@
 #include <cmath>
 #include <numbers>
 
+#if defined(__SSE2__) || defined(_M_X64)
+#include <emmintrin.h>
+#endif
+
 namespace isolab {
 namespace {
 
@@ -34,6 +38,47 @@ void clenshaw2(const std::vector<double>& c, const std::vector<double>& d, doubl
     }
     f = c[0] + t * b1 - b2;
     df = d[0] + t * e1 - e2;
+}
+
+/// clenshaw2 for four (t, c, d) at once, each lane computed exactly as clenshaw2 computes it
+/// (same operations in the same order, so the same bits); all series of length n. With SSE2
+/// the lanes go in pairs through 128-bit registers: eight scalar recurrences need more
+/// registers than x86-64 has and spilled to the stack.
+void clenshaw2x4(const double* const* c, const double* const* d, const double* t, std::size_t n,
+                 double* f, double* df) {
+#if defined(__SSE2__) || defined(_M_X64)
+    const double *c0 = c[0], *c1 = c[1], *c2 = c[2], *c3 = c[3];
+    const double *d0 = d[0], *d1 = d[1], *d2 = d[2], *d3 = d[3];
+    const __m128d tA = _mm_set_pd(t[1], t[0]), tB = _mm_set_pd(t[3], t[2]);
+    const __m128d ttA = _mm_add_pd(tA, tA), ttB = _mm_add_pd(tB, tB);
+    __m128d b1A = _mm_setzero_pd(), b2A = b1A, b1B = b1A, b2B = b1A;
+    __m128d e1A = b1A, e2A = b1A, e1B = b1A, e2B = b1A;
+    auto pair = [](const double* x, const double* y, std::size_t k) {
+        return _mm_loadh_pd(_mm_load_sd(x + k), y + k);
+    };
+    for (std::size_t k = n - 1; k >= 1; --k) {
+        const __m128d b0A = _mm_sub_pd(_mm_add_pd(pair(c0, c1, k), _mm_mul_pd(ttA, b1A)), b2A);
+        const __m128d b0B = _mm_sub_pd(_mm_add_pd(pair(c2, c3, k), _mm_mul_pd(ttB, b1B)), b2B);
+        const __m128d e0A = _mm_sub_pd(_mm_add_pd(pair(d0, d1, k), _mm_mul_pd(ttA, e1A)), e2A);
+        const __m128d e0B = _mm_sub_pd(_mm_add_pd(pair(d2, d3, k), _mm_mul_pd(ttB, e1B)), e2B);
+        b2A = b1A, b1A = b0A, b2B = b1B, b1B = b0B;
+        e2A = e1A, e1A = e0A, e2B = e1B, e1B = e0B;
+    }
+    const __m128d fA = _mm_sub_pd(_mm_add_pd(pair(c0, c1, 0), _mm_mul_pd(tA, b1A)), b2A);
+    const __m128d fB = _mm_sub_pd(_mm_add_pd(pair(c2, c3, 0), _mm_mul_pd(tB, b1B)), b2B);
+    const __m128d gA = _mm_sub_pd(_mm_add_pd(pair(d0, d1, 0), _mm_mul_pd(tA, e1A)), e2A);
+    const __m128d gB = _mm_sub_pd(_mm_add_pd(pair(d2, d3, 0), _mm_mul_pd(tB, e1B)), e2B);
+    _mm_storeu_pd(f, fA);
+    _mm_storeu_pd(f + 2, fB);
+    _mm_storeu_pd(df, gA);
+    _mm_storeu_pd(df + 2, gB);
+#else
+    for (int l = 0; l < 4; ++l) {
+        // Local copies: clenshaw2 takes vectors.
+        const std::vector<double> cl(c[l], c[l] + n), dl(d[l], d[l] + n);
+        clenshaw2(cl, dl, t[l], f[l], df[l]);
+    }
+#endif
 }
 
 } // namespace
@@ -157,6 +202,43 @@ bool PiecewiseChebyshev::valueAndDerivative(double x, double& f, double& df) con
     const double t = std::clamp((2 * x - p.a - p.b) / (p.b - p.a), -1.0, 1.0);
     clenshaw2(p.c, p.dc, t, f, df);
     return true;
+}
+
+void PiecewiseChebyshev::valueAndDerivative(const double* x, double* f, double* df, bool* ok,
+                                            std::size_t n) const {
+    const double* c[4];
+    const double* d[4];
+    double t[4], fl[4], dl[4];
+    std::size_t at[4];
+    int m = 0;
+    auto flush = [&] {
+        for (int l = m; l < 4; ++l) { // pad with the first lane (results discarded)
+            c[l] = c[0];
+            d[l] = d[0];
+            t[l] = t[0];
+        }
+        // Every fitted piece has degree + 1 coefficients in c and in dc.
+        clenshaw2x4(c, d, t, static_cast<std::size_t>(m_opt.degree + 1), fl, dl);
+        for (int l = 0; l < m; ++l) {
+            f[at[l]] = fl[l];
+            df[at[l]] = dl[l];
+        }
+        m = 0;
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+        const Piece& p = piece(x[i]);
+        ok[i] = !p.exact;
+        if (p.exact)
+            continue;
+        c[m] = p.c.data();
+        d[m] = p.dc.data();
+        t[m] = std::clamp((2 * x[i] - p.a - p.b) / (p.b - p.a), -1.0, 1.0);
+        at[m] = i;
+        if (++m == 4)
+            flush();
+    }
+    if (m > 0)
+        flush();
 }
 
 } // namespace isolab

@@ -5,6 +5,7 @@
 // the stepped sine on a grid fine enough to resolve a narrow hysteresis; the linear closed form.
 #include "analysis/Dynamics.hpp"
 #include "analysis/HarmonicBalance.hpp"
+#include "analysis/ForceField.hpp"
 #include "analysis/HbSystem.hpp"
 #include "model/Catalogue.hpp"
 
@@ -15,6 +16,7 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <vector>
 
 using namespace isolab;
 
@@ -325,6 +327,33 @@ private slots:
                  qPrintable(QString("%1 vs %2").arg(*td.summary.jumpDownHz).arg(fDown)));
         QVERIFY2(std::abs(*td.summary.jumpUpHz / fUp - 1) < 1e-3,
                  qPrintable(QString("%1 vs %2").arg(*td.summary.jumpUpHz).arg(fUp)));
+    }
+
+    void forceFieldBatchEqualsItsOnePointReads() {
+        // HbSystem reads its samples through the batch (four Chebyshev recurrences side by
+        // side); it must give the very bits of the one-point read the time domain uses, inside
+        // the well, on exact pieces and on the linear extension past the bounds.
+        for (const Design& d : {seriesNegativeStiffness(), carrellaExample()}) {
+            const Model m = Model::build(d);
+            const StaticResult st = analyzeStatics(m);
+            const detail::ForceField field(m, detail::wellBounds(m, st));
+            QVERIFY(field.approximated());
+            const double lo = field.bounds().lo, hi = field.bounds().hi;
+            std::vector<double> q;
+            for (int i = 0; i <= 201; ++i) // 202 points: the last batch of four is partial
+                q.push_back(lo + (hi - lo) * (-0.1 + 1.2 * i / 201.0));
+            std::vector<double> f(q.size()), k(q.size());
+            field.forceStiffness(q.data(), f.data(), k.data(), q.size());
+            for (std::size_t i = 0; i < q.size(); ++i) {
+                double f1 = 0, k1 = 0;
+                field.forceStiffness(q[i], f1, k1);
+                QVERIFY2(f[i] == f1 && k[i] == k1, // exact: QCOMPARE on doubles is fuzzy
+                         qPrintable(QString("q = %1: batch %2, %3; one point %4, %5")
+                                        .arg(q[i], 0, 'g', 17).arg(f[i], 0, 'g', 17)
+                                        .arg(k[i], 0, 'g', 17).arg(f1, 0, 'g', 17)
+                                        .arg(k1, 0, 'g', 17)));
+            }
+        }
     }
 
     void lacosteTracesFromItsLowestFrequency() {
