@@ -31,7 +31,7 @@ public:
     /// F_total(q) and K_total(q), extended the same way.
     void forceStiffness(double q, double& f, double& k) const;
     /// The same at n points (f[i], k[i] as forceStiffness(q[i], …) gives them), the fit read
-    /// four points at a time (PiecewiseChebyshev's batch): the harmonic balance's samples.
+    /// eight points at a time (PiecewiseChebyshev's batch): the harmonic balance's samples.
     void forceStiffness(const double* q, double* f, double* k, std::size_t n) const;
 
     /// Whether a fit is in use, and the fit itself (tests).

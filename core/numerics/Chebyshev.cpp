@@ -40,40 +40,54 @@ void clenshaw2(const std::vector<double>& c, const std::vector<double>& d, doubl
     df = d[0] + t * e1 - e2;
 }
 
-/// clenshaw2 for four (t, c, d) at once, each lane computed exactly as clenshaw2 computes it
+/// clenshaw2 for kLanes (t, c, d) at once, each lane computed exactly as clenshaw2 computes it
 /// (same operations in the same order, so the same bits); all series of length n. With SSE2
-/// the lanes go in pairs through 128-bit registers: eight scalar recurrences need more
-/// registers than x86-64 has and spilled to the stack.
-void clenshaw2x4(const double* const* c, const double* const* d, const double* t, std::size_t n,
+/// the lanes go in pairs through 128-bit registers, four pairs: one recurrence waits ~9 cycles
+/// per coefficient on its own latency chain, so eight side by side cost about what one did.
+constexpr int kLanes = 8;
+void clenshaw2x8(const double* const* c, const double* const* d, const double* t, std::size_t n,
                  double* f, double* df) {
 #if defined(__SSE2__) || defined(_M_X64)
-    const double *c0 = c[0], *c1 = c[1], *c2 = c[2], *c3 = c[3];
-    const double *d0 = d[0], *d1 = d[1], *d2 = d[2], *d3 = d[3];
-    const __m128d tA = _mm_set_pd(t[1], t[0]), tB = _mm_set_pd(t[3], t[2]);
-    const __m128d ttA = _mm_add_pd(tA, tA), ttB = _mm_add_pd(tB, tB);
-    __m128d b1A = _mm_setzero_pd(), b2A = b1A, b1B = b1A, b2B = b1A;
-    __m128d e1A = b1A, e2A = b1A, e1B = b1A, e2B = b1A;
     auto pair = [](const double* x, const double* y, std::size_t k) {
         return _mm_loadh_pd(_mm_load_sd(x + k), y + k);
     };
+    // One step of the recurrence for a pair: c + tt·b1 − b2, in clenshaw2's order.
+    auto step = [](__m128d ck, __m128d tt, __m128d b1, __m128d b2) {
+        return _mm_sub_pd(_mm_add_pd(ck, _mm_mul_pd(tt, b1)), b2);
+    };
+    const __m128d tA = _mm_loadu_pd(t + 0), ttA = _mm_add_pd(tA, tA);
+    const __m128d tB = _mm_loadu_pd(t + 2), ttB = _mm_add_pd(tB, tB);
+    const __m128d tC = _mm_loadu_pd(t + 4), ttC = _mm_add_pd(tC, tC);
+    const __m128d tD = _mm_loadu_pd(t + 6), ttD = _mm_add_pd(tD, tD);
+    const __m128d zero = _mm_setzero_pd();
+    __m128d b1A = zero, b2A = zero, e1A = zero, e2A = zero;
+    __m128d b1B = zero, b2B = zero, e1B = zero, e2B = zero;
+    __m128d b1C = zero, b2C = zero, e1C = zero, e2C = zero;
+    __m128d b1D = zero, b2D = zero, e1D = zero, e2D = zero;
     for (std::size_t k = n - 1; k >= 1; --k) {
-        const __m128d b0A = _mm_sub_pd(_mm_add_pd(pair(c0, c1, k), _mm_mul_pd(ttA, b1A)), b2A);
-        const __m128d b0B = _mm_sub_pd(_mm_add_pd(pair(c2, c3, k), _mm_mul_pd(ttB, b1B)), b2B);
-        const __m128d e0A = _mm_sub_pd(_mm_add_pd(pair(d0, d1, k), _mm_mul_pd(ttA, e1A)), e2A);
-        const __m128d e0B = _mm_sub_pd(_mm_add_pd(pair(d2, d3, k), _mm_mul_pd(ttB, e1B)), e2B);
-        b2A = b1A, b1A = b0A, b2B = b1B, b1B = b0B;
-        e2A = e1A, e1A = e0A, e2B = e1B, e1B = e0B;
+        const __m128d b0A = step(pair(c[0], c[1], k), ttA, b1A, b2A);
+        const __m128d e0A = step(pair(d[0], d[1], k), ttA, e1A, e2A);
+        const __m128d b0B = step(pair(c[2], c[3], k), ttB, b1B, b2B);
+        const __m128d e0B = step(pair(d[2], d[3], k), ttB, e1B, e2B);
+        const __m128d b0C = step(pair(c[4], c[5], k), ttC, b1C, b2C);
+        const __m128d e0C = step(pair(d[4], d[5], k), ttC, e1C, e2C);
+        const __m128d b0D = step(pair(c[6], c[7], k), ttD, b1D, b2D);
+        const __m128d e0D = step(pair(d[6], d[7], k), ttD, e1D, e2D);
+        b2A = b1A, b1A = b0A, e2A = e1A, e1A = e0A;
+        b2B = b1B, b1B = b0B, e2B = e1B, e1B = e0B;
+        b2C = b1C, b1C = b0C, e2C = e1C, e1C = e0C;
+        b2D = b1D, b1D = b0D, e2D = e1D, e1D = e0D;
     }
-    const __m128d fA = _mm_sub_pd(_mm_add_pd(pair(c0, c1, 0), _mm_mul_pd(tA, b1A)), b2A);
-    const __m128d fB = _mm_sub_pd(_mm_add_pd(pair(c2, c3, 0), _mm_mul_pd(tB, b1B)), b2B);
-    const __m128d gA = _mm_sub_pd(_mm_add_pd(pair(d0, d1, 0), _mm_mul_pd(tA, e1A)), e2A);
-    const __m128d gB = _mm_sub_pd(_mm_add_pd(pair(d2, d3, 0), _mm_mul_pd(tB, e1B)), e2B);
-    _mm_storeu_pd(f, fA);
-    _mm_storeu_pd(f + 2, fB);
-    _mm_storeu_pd(df, gA);
-    _mm_storeu_pd(df + 2, gB);
+    _mm_storeu_pd(f + 0, step(pair(c[0], c[1], 0), tA, b1A, b2A));
+    _mm_storeu_pd(df + 0, step(pair(d[0], d[1], 0), tA, e1A, e2A));
+    _mm_storeu_pd(f + 2, step(pair(c[2], c[3], 0), tB, b1B, b2B));
+    _mm_storeu_pd(df + 2, step(pair(d[2], d[3], 0), tB, e1B, e2B));
+    _mm_storeu_pd(f + 4, step(pair(c[4], c[5], 0), tC, b1C, b2C));
+    _mm_storeu_pd(df + 4, step(pair(d[4], d[5], 0), tC, e1C, e2C));
+    _mm_storeu_pd(f + 6, step(pair(c[6], c[7], 0), tD, b1D, b2D));
+    _mm_storeu_pd(df + 6, step(pair(d[6], d[7], 0), tD, e1D, e2D));
 #else
-    for (int l = 0; l < 4; ++l) {
+    for (int l = 0; l < kLanes; ++l) {
         // Local copies: clenshaw2 takes vectors.
         const std::vector<double> cl(c[l], c[l] + n), dl(d[l], d[l] + n);
         clenshaw2(cl, dl, t[l], f[l], df[l]);
@@ -206,19 +220,19 @@ bool PiecewiseChebyshev::valueAndDerivative(double x, double& f, double& df) con
 
 void PiecewiseChebyshev::valueAndDerivative(const double* x, double* f, double* df, bool* ok,
                                             std::size_t n) const {
-    const double* c[4];
-    const double* d[4];
-    double t[4], fl[4], dl[4];
-    std::size_t at[4];
+    const double* c[kLanes];
+    const double* d[kLanes];
+    double t[kLanes], fl[kLanes], dl[kLanes];
+    std::size_t at[kLanes];
     int m = 0;
     auto flush = [&] {
-        for (int l = m; l < 4; ++l) { // pad with the first lane (results discarded)
+        for (int l = m; l < kLanes; ++l) { // pad with the first lane (results discarded)
             c[l] = c[0];
             d[l] = d[0];
             t[l] = t[0];
         }
         // Every fitted piece has degree + 1 coefficients in c and in dc.
-        clenshaw2x4(c, d, t, static_cast<std::size_t>(m_opt.degree + 1), fl, dl);
+        clenshaw2x8(c, d, t, static_cast<std::size_t>(m_opt.degree + 1), fl, dl);
         for (int l = 0; l < m; ++l) {
             f[at[l]] = fl[l];
             df[at[l]] = dl[l];
@@ -234,7 +248,7 @@ void PiecewiseChebyshev::valueAndDerivative(const double* x, double* f, double* 
         d[m] = p.dc.data();
         t[m] = std::clamp((2 * x[i] - p.a - p.b) / (p.b - p.a), -1.0, 1.0);
         at[m] = i;
-        if (++m == 4)
+        if (++m == kLanes)
             flush();
     }
     if (m > 0)

@@ -43,8 +43,8 @@ public:
     /// f(x) and f'(x), the derivative of the fit; false on an exact piece.
     bool valueAndDerivative(double x, double& f, double& df) const;
     /// The same at n points: f[i], df[i] and ok[i] as valueAndDerivative(x[i], …) gives them
-    /// (f[i], df[i] untouched where ok[i] is false). Four points' recurrences run side by side:
-    /// one alone waits on its own latency chain, so a batch costs about a quarter as much.
+    /// (f[i], df[i] untouched where ok[i] is false, same bits elsewhere). Eight points'
+    /// recurrences run side by side: one alone waits on its own latency chain.
     void valueAndDerivative(const double* x, double* f, double* df, bool* ok,
                             std::size_t n) const;
 
