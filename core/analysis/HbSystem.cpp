@@ -124,7 +124,7 @@ bool HbSystem::sample(const Eigen::VectorXd& y) const {
     m_z.noalias() = m_E * y.head(m_N);
     for (int j = 0; j < m_Ns; ++j)
         m_qc[j] = std::clamp(m_qOp + m_L * m_z[j], m_bounds.lo, m_bounds.hi);
-    if (m_field) // all samples at once: the fit's batch runs four recurrences side by side
+    if (m_field) // all samples at once: the fit's batch runs eight recurrences side by side
         m_field->forceStiffness(m_qc.data(), m_F.data(), m_K.data(),
                                 static_cast<std::size_t>(m_Ns));
     else

@@ -330,7 +330,7 @@ private slots:
     }
 
     void forceFieldBatchEqualsItsOnePointReads() {
-        // HbSystem reads its samples through the batch (four Chebyshev recurrences side by
+        // HbSystem reads its samples through the batch (eight Chebyshev recurrences side by
         // side); it must give the very bits of the one-point read the time domain uses, inside
         // the well, on exact pieces and on the linear extension past the bounds.
         for (const Design& d : {seriesNegativeStiffness(), carrellaExample()}) {
@@ -340,7 +340,7 @@ private slots:
             QVERIFY(field.approximated());
             const double lo = field.bounds().lo, hi = field.bounds().hi;
             std::vector<double> q;
-            for (int i = 0; i <= 201; ++i) // 202 points: the last batch of four is partial
+            for (int i = 0; i <= 201; ++i) // 202 points: the last batch of eight is partial
                 q.push_back(lo + (hi - lo) * (-0.1 + 1.2 * i / 201.0));
             std::vector<double> f(q.size()), k(q.size());
             field.forceStiffness(q.data(), f.data(), k.data(), q.size());
