@@ -48,10 +48,17 @@ void addLinearNormalized(Eigen::MatrixXd& J, int ia, int ib, double m, double g)
 LogDet logDet(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu) {
     LogDet d{static_cast<double>(lu.permutationP().determinant()), 0};
     const Eigen::MatrixXd& U = lu.matrixLU();
+    // One log for the whole product: its mantissa and binary exponent kept apart (frexp), so
+    // no overflow at any H (a log per pivot was 3 % of a branch).
+    double mantissa = 1;
+    long exponent = 0;
     for (Eigen::Index i = 0; i < U.rows(); ++i) {
         d.sign = U(i, i) < 0 ? -d.sign : d.sign;
-        d.logAbs += std::log(std::abs(U(i, i)));
+        int e = 0;
+        mantissa = std::frexp(mantissa * std::abs(U(i, i)), &e);
+        exponent += e;
     }
+    d.logAbs = std::log(mantissa) + static_cast<double>(exponent) * std::numbers::ln2;
     return d;
 }
 
