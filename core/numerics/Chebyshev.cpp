@@ -186,6 +186,20 @@ void PiecewiseChebyshev::fit(double a, double b, int depth) {
         for (double& v : d)
             v /= half;
         p.dc = std::move(d);
+        // The batch's length: drop the highest terms while what they could add stays below
+        // 1e-3 tol of the piece's scale for f, 0.05 tol of scale / half for f' (the terms at
+        // the rounding floor of f, ~1e-16 scale, weigh ~k times more in f').
+        const double dropC = 1e-3 * m_opt.tol * scale, dropD = 0.05 * m_opt.tol * scale / half;
+        double sumC = 0, sumD = 0;
+        std::size_t len = static_cast<std::size_t>(n);
+        while (len > 2) {
+            sumC += std::abs(p.c[len - 1]);
+            sumD += std::abs(p.dc[len - 1]);
+            if (sumC > dropC || sumD > dropD)
+                break;
+            --len;
+        }
+        p.batchLength = len;
     } else {
         p.exact = true;
         p.c.clear();
@@ -223,7 +237,7 @@ void PiecewiseChebyshev::valueAndDerivative(const double* x, double* f, double* 
     const double* c[kLanes];
     const double* d[kLanes];
     double t[kLanes], fl[kLanes], dl[kLanes];
-    std::size_t at[kLanes];
+    std::size_t at[kLanes], len = 0;
     int m = 0;
     auto flush = [&] {
         for (int l = m; l < kLanes; ++l) { // pad with the first lane (results discarded)
@@ -231,8 +245,8 @@ void PiecewiseChebyshev::valueAndDerivative(const double* x, double* f, double* 
             d[l] = d[0];
             t[l] = t[0];
         }
-        // Every fitted piece has degree + 1 coefficients in c and in dc.
-        clenshaw2x8(c, d, t, static_cast<std::size_t>(m_opt.degree + 1), fl, dl);
+        clenshaw2x8(c, d, t, len, fl, dl); // the longest of the lanes' lengths
+        len = 0;
         for (int l = 0; l < m; ++l) {
             f[at[l]] = fl[l];
             df[at[l]] = dl[l];
@@ -246,6 +260,7 @@ void PiecewiseChebyshev::valueAndDerivative(const double* x, double* f, double* 
             continue;
         c[m] = p.c.data();
         d[m] = p.dc.data();
+        len = std::max(len, p.batchLength);
         t[m] = std::clamp((2 * x[i] - p.a - p.b) / (p.b - p.a), -1.0, 1.0);
         at[m] = i;
         if (++m == kLanes)

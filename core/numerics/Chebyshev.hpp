@@ -42,9 +42,11 @@ public:
     bool value(double x, double& f) const;
     /// f(x) and f'(x), the derivative of the fit; false on an exact piece.
     bool valueAndDerivative(double x, double& f, double& df) const;
-    /// The same at n points: f[i], df[i] and ok[i] as valueAndDerivative(x[i], …) gives them
-    /// (f[i], df[i] untouched where ok[i] is false, same bits elsewhere). Eight points'
-    /// recurrences run side by side: one alone waits on its own latency chain.
+    /// The same at n points: ok[i] as valueAndDerivative(x[i], …) gives it; f[i] within 1e-3 tol
+    /// of its value relative to the piece's scale, df[i] within 0.05 tol relative to scale /
+    /// half-width (untouched where ok[i] is false): the batch skips the trailing coefficients
+    /// below that. Eight points' recurrences run side by side: one alone waits on its own
+    /// latency chain.
     void valueAndDerivative(const double* x, double* f, double* df, bool* ok,
                             std::size_t n) const;
 
@@ -54,6 +56,10 @@ private:
         bool exact = false;
         std::vector<double> c;  ///< Chebyshev coefficients of f on [a, b]
         std::vector<double> dc; ///< of f' (already scaled by 2/(b − a))
+        /// How many leading coefficients the batch reads: those dropped sum to below 1e-3 tol
+        /// of the piece's scale in c, 0.05 tol of scale / half-width in dc (a smooth force's
+        /// fit reaches the rounding floor well before the last term).
+        std::size_t batchLength = 0;
     };
     void fit(double a, double b, int depth);
     const Piece& piece(double x) const;

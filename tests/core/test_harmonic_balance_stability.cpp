@@ -329,11 +329,12 @@ private slots:
                  qPrintable(QString("%1 vs %2").arg(*td.summary.jumpUpHz).arg(fUp)));
     }
 
-    void forceFieldBatchEqualsItsOnePointReads() {
+    void forceFieldBatchAgreesWithItsOnePointReads() {
         // HbSystem reads its samples through the batch (eight Chebyshev recurrences side by
-        // side); it must give the very bits of the one-point read the time domain uses, inside
-        // the well, on exact pieces and on the linear extension past the bounds.
-        for (const Design& d : {seriesNegativeStiffness(), carrellaExample()}) {
+        // side, the trailing terms at the rounding floor skipped); it must agree with the
+        // one-point read the time domain uses far inside the fit's own tolerance (1e-12 of the
+        // force scale), inside the well and on the linear extension past the bounds.
+        for (const Design& d : {seriesNegativeStiffness(), carrellaExample(), nlvibDuffing()}) {
             const Model m = Model::build(d);
             const StaticResult st = analyzeStatics(m);
             const detail::ForceField field(m, detail::wellBounds(m, st));
@@ -342,16 +343,23 @@ private slots:
             std::vector<double> q;
             for (int i = 0; i <= 201; ++i) // 202 points: the last batch of eight is partial
                 q.push_back(lo + (hi - lo) * (-0.1 + 1.2 * i / 201.0));
-            std::vector<double> f(q.size()), k(q.size());
+            std::vector<double> f(q.size()), k(q.size()), f1(q.size()), k1(q.size());
             field.forceStiffness(q.data(), f.data(), k.data(), q.size());
+            double fScale = 0, kScale = 0;
             for (std::size_t i = 0; i < q.size(); ++i) {
-                double f1 = 0, k1 = 0;
-                field.forceStiffness(q[i], f1, k1);
-                QVERIFY2(f[i] == f1 && k[i] == k1, // exact: QCOMPARE on doubles is fuzzy
+                field.forceStiffness(q[i], f1[i], k1[i]);
+                fScale = std::max(fScale, std::abs(f1[i]));
+                kScale = std::max(kScale, std::abs(k1[i]));
+            }
+            for (std::size_t i = 0; i < q.size(); ++i) {
+                // Past the bounds f extends with K: K's difference times the distance adds.
+                const double past = std::max({0.0, lo - q[i], q[i] - hi});
+                QVERIFY2(std::abs(f[i] - f1[i]) <= 1e-14 * fScale + 1e-13 * kScale * past &&
+                             std::abs(k[i] - k1[i]) <= 1e-13 * kScale,
                          qPrintable(QString("q = %1: batch %2, %3; one point %4, %5")
                                         .arg(q[i], 0, 'g', 17).arg(f[i], 0, 'g', 17)
-                                        .arg(k[i], 0, 'g', 17).arg(f1, 0, 'g', 17)
-                                        .arg(k1, 0, 'g', 17)));
+                                        .arg(k[i], 0, 'g', 17).arg(f1[i], 0, 'g', 17)
+                                        .arg(k1[i], 0, 'g', 17)));
             }
         }
     }
