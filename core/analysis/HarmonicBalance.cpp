@@ -66,7 +66,7 @@ public:
             m_lu.compute(m_aug);
             m_rhs.head(m_N) = -m_r;
             m_rhs[m_N] = -(t.dot(y - y0) - s);
-            m_d.noalias() = m_lu.solve(m_rhs);
+            m_lu.solve(m_rhs, m_d);
             if (!m_d.allFinite())
                 return false;
             m_jacAt = y;
@@ -120,12 +120,12 @@ private:
     bool tangentFromLu(const Vec& prev, Vec& t) {
         m_rhs.setZero();
         m_rhs[m_N] = 1;
-        t = m_lu.solve(m_rhs);
+        m_lu.solve(m_rhs, t);
         const double n = t.norm();
         if (!(n > 0) || !t.allFinite())
             return false;
         // Cramer: t_N = det(∂R/∂x) / det([J; prevᵀ]), so the Hill determinant comes free.
-        m_det = detail::logDet(m_lu);
+        m_det = m_lu.logDet();
         m_det.sign *= t[m_N] < 0 ? -1 : 1;
         m_det.logAbs += std::log(std::abs(t[m_N]));
         m_detAt = m_jacAt;
@@ -140,7 +140,7 @@ private:
     Vec m_r;
     Mat m_J, m_aug;
     Vec m_rhs, m_d;
-    Eigen::PartialPivLU<Mat> m_lu;
+    detail::SmallLu m_lu;
     Vec m_jacAt, m_detAt; ///< where m_J was evaluated; where m_det was
     detail::LogDet m_det;
 };

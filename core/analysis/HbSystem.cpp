@@ -6,6 +6,10 @@
 #include <cmath>
 #include <numbers>
 
+#if defined(__SSE2__) || defined(_M_X64)
+#include <emmintrin.h>
+#endif
+
 namespace isolab::detail {
 
 namespace {
@@ -56,6 +60,91 @@ LogDet logDet(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu) {
         d.sign = U(i, i) < 0 ? -d.sign : d.sign;
         int e = 0;
         mantissa = std::frexp(mantissa * std::abs(U(i, i)), &e);
+        exponent += e;
+    }
+    d.logAbs = std::log(mantissa) + static_cast<double>(exponent) * std::numbers::ln2;
+    return d;
+}
+
+void SmallLu::compute(const Eigen::MatrixXd& a) {
+    m_fixed = a.rows() == kN && a.cols() == kN;
+    if (!m_fixed) {
+        m_lu.compute(a);
+        return;
+    }
+    double* A = m_a.data();
+    std::copy(a.data(), a.data() + kN * kN, A);
+    for (int k = 0; k < kN; ++k) {
+        double* ck = A + k * kN;
+        int p = k;
+        double best = std::abs(ck[k]); // in a register: re-reading ck[p] serializes the search
+        for (int i = k + 1; i < kN; ++i) {
+            const double v = std::abs(ck[i]);
+            if (v > best) {
+                best = v;
+                p = i;
+            }
+        }
+        m_piv[static_cast<std::size_t>(k)] = p;
+        if (p != k)
+            for (int j = 0; j < kN; ++j)
+                std::swap(A[j * kN + k], A[j * kN + p]);
+        // A zero pivot: as Eigen, the column is left as it is (solve then gives inf or NaN).
+        const double inv = 1 / ck[k];
+        m_inv[static_cast<std::size_t>(k)] = inv;
+        if (ck[k] != 0)
+            for (int i = k + 1; i < kN; ++i)
+                ck[i] *= inv;
+        // Rank-1 update of the trailing block, column by column.
+        const int i0 = k + 1, odd = (kN - i0) % 2;
+        for (int j = k + 1; j < kN; ++j) {
+            double* cj = A + j * kN;
+            const double m = cj[k];
+            if (odd)
+                cj[i0] -= ck[i0] * m;
+#if defined(__SSE2__) || defined(_M_X64)
+            const __m128d mm = _mm_set1_pd(m);
+            for (int i = i0 + odd; i < kN; i += 2)
+                _mm_storeu_pd(cj + i, _mm_sub_pd(_mm_loadu_pd(cj + i), _mm_mul_pd(_mm_loadu_pd(ck + i), mm)));
+#else
+            for (int i = i0 + odd; i < kN; ++i)
+                cj[i] -= ck[i] * m;
+#endif
+        }
+    }
+}
+
+void SmallLu::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
+    if (!m_fixed) {
+        x = m_lu.solve(b);
+        return;
+    }
+    x = b;
+    double* v = x.data();
+    const double* A = m_a.data();
+    for (int k = 0; k < kN; ++k)
+        std::swap(v[k], v[m_piv[static_cast<std::size_t>(k)]]);
+    for (int k = 0; k < kN; ++k) // L (unit diagonal), column-oriented
+        for (int i = k + 1; i < kN; ++i)
+            v[i] -= A[k * kN + i] * v[k];
+    for (int k = kN - 1; k >= 0; --k) { // U
+        v[k] *= m_inv[static_cast<std::size_t>(k)];
+        for (int i = 0; i < k; ++i)
+            v[i] -= A[k * kN + i] * v[k];
+    }
+}
+
+LogDet SmallLu::logDet() const {
+    if (!m_fixed)
+        return isolab::detail::logDet(m_lu);
+    LogDet d{1, 0};
+    double mantissa = 1;
+    long exponent = 0;
+    for (int k = 0; k < kN; ++k) {
+        const double u = m_a[static_cast<std::size_t>(k * kN + k)];
+        d.sign = (u < 0) != (m_piv[static_cast<std::size_t>(k)] != k) ? -d.sign : d.sign;
+        int e = 0;
+        mantissa = std::frexp(mantissa * std::abs(u), &e);
         exponent += e;
     }
     d.logAbs = std::log(mantissa) + static_cast<double>(exponent) * std::numbers::ln2;
@@ -299,7 +388,7 @@ std::array<std::complex<double>, 2> HbSystem::hill(const Eigen::VectorXd& y,
         for (int h = 1; h <= m_H; ++h)
             addLinearNormalized(m_Jp, 2 * h - 1, 2 * h, h, g);
         m_luP.compute(m_Jp);
-        per = logDet(m_luP);
+        per = m_luP.logDet();
     }
     // det(I − M0) = 4 e^{−πg} |sinh πλ|² = 4π² e^{−πg} κ̄ ∏_{h≥1} [(1 − κ̄/h²)² + g²/h²]
     // (λ a root of λ² + gλ + κ̄); the factors h ≤ H are the normalized det(L0_per), so the
@@ -316,7 +405,7 @@ std::array<std::complex<double>, 2> HbSystem::hill(const Eigen::VectorXd& y,
         for (int h = 1; h <= m_H + 1; ++h)
             addLinearNormalized(m_Ja, 2 * h - 2, 2 * h - 1, h - 0.5, g);
         m_luA.compute(m_Ja);
-        const LogDet anti = logDet(m_luA);
+        const LogDet anti = m_luA.logDet();
         const double Q = anti.sign * std::exp(anti.logAbs) * 4 * e * tailProduct(kBar, g, m_H + 1.5);
         const double trQ = Q - 1 - d, wP = std::abs(Q), wQ = std::abs(P);
         tr = wP + wQ > 0 ? (wP * trP + wQ * trQ) / (wP + wQ) : trP;

@@ -36,6 +36,27 @@ struct LogDet {
 /// det of a factorized matrix.
 LogDet logDet(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu);
 
+/// Partial-pivoting LU of a square matrix. 16 × 16 (the augmented Newton system and the
+/// antiperiodic Hill matrix of the default H = 7: the largest item of the profile after the
+/// force) is factorized here in plain loops on a fixed array, SSE2 pairs down the columns, one
+/// division per pivot; other sizes go to Eigen. Same pivots as Eigen (largest in the column).
+class SmallLu {
+public:
+    void compute(const Eigen::MatrixXd& a);
+    /// x = A⁻¹ b (x is resized; inf or NaN when A is singular).
+    void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
+    /// det A.
+    LogDet logDet() const;
+
+private:
+    static constexpr int kN = 16;
+    bool m_fixed = false;
+    alignas(16) std::array<double, kN * kN> m_a{}; ///< L\U, column-major
+    std::array<double, kN> m_inv{};                ///< 1 / U(k, k)
+    std::array<int, kN> m_piv{};                   ///< row swapped with row k at step k
+    Eigen::PartialPivLU<Eigen::MatrixXd> m_lu;
+};
+
 class HbSystem {
 public:
     /// `field` (may be null: the model itself) must outlive the system.
@@ -112,7 +133,7 @@ private:
     mutable Eigen::VectorXd m_qc, m_F, m_K; ///< clamped samples, F and K there
     mutable bool m_sampled = false, m_sampleOk = false;
     mutable Eigen::MatrixXd m_Jp, m_Ja;
-    mutable Eigen::PartialPivLU<Eigen::MatrixXd> m_luP, m_luA;
+    mutable SmallLu m_luP, m_luA;
 };
 
 } // namespace isolab::detail

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <random>
 #include <vector>
 
 using namespace isolab;
@@ -362,6 +363,36 @@ private slots:
                                         .arg(k1[i], 0, 'g', 17)));
             }
         }
+    }
+
+    void smallLuAgreesWithEigen() {
+        // The continuation's hand-written 16 × 16 LU (and Eigen's for other sizes) against
+        // Eigen's full-pivoting LU: solutions and determinants, on random matrices and on one
+        // whose first pivot is zero (row exchanges needed).
+        std::mt19937_64 rng(5);
+        std::uniform_real_distribution<double> u(-1, 1);
+        for (const int n : {16, 15, 17})
+            for (int trial = 0; trial < 20; ++trial) {
+                Eigen::MatrixXd a(n, n);
+                for (Eigen::Index i = 0; i < a.size(); ++i)
+                    a.data()[i] = u(rng);
+                if (trial == 0)
+                    a(0, 0) = 0;
+                Eigen::VectorXd b(n), x;
+                for (int i = 0; i < n; ++i)
+                    b[i] = u(rng);
+                detail::SmallLu lu;
+                lu.compute(a);
+                lu.solve(b, x);
+                const Eigen::FullPivLU<Eigen::MatrixXd> ref(a);
+                const Eigen::VectorXd xr = ref.solve(b);
+                QVERIFY2((x - xr).lpNorm<Eigen::Infinity>() <= 1e-10 * xr.lpNorm<Eigen::Infinity>(),
+                         qPrintable(QString("n = %1, trial %2").arg(n).arg(trial)));
+                const double det = ref.determinant();
+                const detail::LogDet d = lu.logDet();
+                QCOMPARE(d.sign, det < 0 ? -1.0 : 1.0);
+                QVERIFY(std::abs(d.logAbs - std::log(std::abs(det))) < 1e-10);
+            }
     }
 
     void lacosteTracesFromItsLowestFrequency() {
