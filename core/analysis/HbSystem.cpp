@@ -119,19 +119,35 @@ void SmallLu::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
         x = m_lu.solve(b);
         return;
     }
-    x = b;
-    double* v = x.data();
-    const double* A = m_a.data();
+    // On a local array (the compiler then knows the stores do not touch A), column-oriented
+    // updates in SSE2 pairs; the rows after the pivot start at k + 1, the ones above it at 0.
+    alignas(16) std::array<double, kN> v;
+    std::copy(b.data(), b.data() + kN, v.begin());
     for (int k = 0; k < kN; ++k)
-        std::swap(v[k], v[m_piv[static_cast<std::size_t>(k)]]);
-    for (int k = 0; k < kN; ++k) // L (unit diagonal), column-oriented
-        for (int i = k + 1; i < kN; ++i)
-            v[i] -= A[k * kN + i] * v[k];
+        std::swap(v[static_cast<std::size_t>(k)], v[static_cast<std::size_t>(m_piv[static_cast<std::size_t>(k)])]);
+    const double* A = m_a.data();
+    double* w = v.data();
+    auto axpy = [](double* y, const double* c, double m, int from, int to) {
+        int i = from;
+        if ((to - i) % 2)
+            y[i] -= c[i] * m, ++i;
+#if defined(__SSE2__) || defined(_M_X64)
+        const __m128d mm = _mm_set1_pd(m);
+        for (; i < to; i += 2)
+            _mm_storeu_pd(y + i, _mm_sub_pd(_mm_loadu_pd(y + i), _mm_mul_pd(_mm_loadu_pd(c + i), mm)));
+#else
+        for (; i < to; ++i)
+            y[i] -= c[i] * m;
+#endif
+    };
+    for (int k = 0; k + 1 < kN; ++k) // L (unit diagonal)
+        axpy(w, A + k * kN, w[k], k + 1, kN);
     for (int k = kN - 1; k >= 0; --k) { // U
-        v[k] *= m_inv[static_cast<std::size_t>(k)];
-        for (int i = 0; i < k; ++i)
-            v[i] -= A[k * kN + i] * v[k];
+        w[k] *= m_inv[static_cast<std::size_t>(k)];
+        axpy(w, A + k * kN, w[k], 0, k);
     }
+    x.resize(kN);
+    std::copy(v.begin(), v.end(), x.data());
 }
 
 LogDet SmallLu::logDet() const {
