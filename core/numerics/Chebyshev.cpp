@@ -148,17 +148,21 @@ void PiecewiseChebyshev::fit(double a, double b, int depth) {
         const double tail = std::abs(p.c[static_cast<std::size_t>(n - 1)]) +
                             std::abs(p.c[static_cast<std::size_t>(n - 2)]);
         ok = tail <= m_opt.tol * scale;
-        // Check points between and beyond the nodes, ends included.
+        // Check points between and beyond the nodes, ends included. Every other one (odd j,
+        // cos(π j / 2n) = cos(π (j/2 + ½) / n)) is a node itself: its value is known, and |f|
+        // and the noise there are within scale (no new evaluation: an elastica's is costly).
         double worst = 0;
         for (int j = 0; ok && j <= 2 * n; ++j) {
-            const double t = std::cos(std::numbers::pi * j / (2.0 * n));
-            const double v = m_f(mid + half * t);
+            const bool node = j % 2 == 1;
+            const double t = node ? std::cos(std::numbers::pi * (j / 2 + 0.5) / n)
+                                  : std::cos(std::numbers::pi * j / (2.0 * n));
+            const double v = node ? fx[static_cast<std::size_t>(j / 2)] : m_f(mid + half * t);
             if (!std::isfinite(v)) {
                 ok = false;
                 break;
             }
             double sc = std::max(scale, std::abs(v));
-            if (m_noise)
+            if (m_noise && !node)
                 sc = std::max(sc, std::abs(m_noise(mid + half * t)));
             const double err = std::abs(clenshaw(p.c, t) - v) / (sc > 0 ? sc : 1.0);
             worst = std::max(worst, err);
