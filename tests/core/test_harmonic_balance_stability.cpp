@@ -5,6 +5,7 @@
 // the stepped sine on a grid fine enough to resolve a narrow hysteresis; the linear closed form.
 #include "analysis/Dynamics.hpp"
 #include "analysis/HarmonicBalance.hpp"
+#include "analysis/ForceField.hpp"
 #include "analysis/HbSystem.hpp"
 #include "model/Catalogue.hpp"
 
@@ -15,6 +16,8 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <random>
+#include <vector>
 
 using namespace isolab;
 
@@ -325,6 +328,71 @@ private slots:
                  qPrintable(QString("%1 vs %2").arg(*td.summary.jumpDownHz).arg(fDown)));
         QVERIFY2(std::abs(*td.summary.jumpUpHz / fUp - 1) < 1e-3,
                  qPrintable(QString("%1 vs %2").arg(*td.summary.jumpUpHz).arg(fUp)));
+    }
+
+    void forceFieldBatchAgreesWithItsOnePointReads() {
+        // HbSystem reads its samples through the batch (eight Chebyshev recurrences side by
+        // side, the trailing terms at the rounding floor skipped); it must agree with the
+        // one-point read the time domain uses far inside the fit's own tolerance (1e-12 of the
+        // force scale), inside the well and on the linear extension past the bounds.
+        for (const Design& d : {seriesNegativeStiffness(), carrellaExample(), nlvibDuffing()}) {
+            const Model m = Model::build(d);
+            const StaticResult st = analyzeStatics(m);
+            const detail::ForceField field(m, detail::wellBounds(m, st));
+            QVERIFY(field.approximated());
+            const double lo = field.bounds().lo, hi = field.bounds().hi;
+            std::vector<double> q;
+            for (int i = 0; i <= 201; ++i) // 202 points: the last batch of eight is partial
+                q.push_back(lo + (hi - lo) * (-0.1 + 1.2 * i / 201.0));
+            std::vector<double> f(q.size()), k(q.size()), f1(q.size()), k1(q.size());
+            field.forceStiffness(q.data(), f.data(), k.data(), q.size());
+            double fScale = 0, kScale = 0;
+            for (std::size_t i = 0; i < q.size(); ++i) {
+                field.forceStiffness(q[i], f1[i], k1[i]);
+                fScale = std::max(fScale, std::abs(f1[i]));
+                kScale = std::max(kScale, std::abs(k1[i]));
+            }
+            for (std::size_t i = 0; i < q.size(); ++i) {
+                // Past the bounds f extends with K: K's difference times the distance adds.
+                const double past = std::max({0.0, lo - q[i], q[i] - hi});
+                QVERIFY2(std::abs(f[i] - f1[i]) <= 1e-14 * fScale + 1e-13 * kScale * past &&
+                             std::abs(k[i] - k1[i]) <= 1e-13 * kScale,
+                         qPrintable(QString("q = %1: batch %2, %3; one point %4, %5")
+                                        .arg(q[i], 0, 'g', 17).arg(f[i], 0, 'g', 17)
+                                        .arg(k[i], 0, 'g', 17).arg(f1[i], 0, 'g', 17)
+                                        .arg(k1[i], 0, 'g', 17)));
+            }
+        }
+    }
+
+    void smallLuAgreesWithEigen() {
+        // The continuation's hand-written 16 × 16 LU (and Eigen's for other sizes) against
+        // Eigen's full-pivoting LU: solutions and determinants, on random matrices and on one
+        // whose first pivot is zero (row exchanges needed).
+        std::mt19937_64 rng(5);
+        std::uniform_real_distribution<double> u(-1, 1);
+        for (const int n : {16, 15, 17})
+            for (int trial = 0; trial < 20; ++trial) {
+                Eigen::MatrixXd a(n, n);
+                for (Eigen::Index i = 0; i < a.size(); ++i)
+                    a.data()[i] = u(rng);
+                if (trial == 0)
+                    a(0, 0) = 0;
+                Eigen::VectorXd b(n), x;
+                for (int i = 0; i < n; ++i)
+                    b[i] = u(rng);
+                detail::SmallLu lu;
+                lu.compute(a);
+                lu.solve(b, x);
+                const Eigen::FullPivLU<Eigen::MatrixXd> ref(a);
+                const Eigen::VectorXd xr = ref.solve(b);
+                QVERIFY2((x - xr).lpNorm<Eigen::Infinity>() <= 1e-10 * xr.lpNorm<Eigen::Infinity>(),
+                         qPrintable(QString("n = %1, trial %2").arg(n).arg(trial)));
+                const double det = ref.determinant();
+                const detail::LogDet d = lu.logDet();
+                QCOMPARE(d.sign, det < 0 ? -1.0 : 1.0);
+                QVERIFY(std::abs(d.logAbs - std::log(std::abs(det))) < 1e-10);
+            }
     }
 
     void lacosteTracesFromItsLowestFrequency() {
