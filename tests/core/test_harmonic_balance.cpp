@@ -256,9 +256,13 @@ private slots:
             s[0] += 1e-4 * amp;
             double dev0 = 1e-4 * amp, devEnd = 0;
             const int periods = 40;
-            odeint::integrate_const(odeint::make_controlled(1e-12, 1e-12, odeint::runge_kutta_dopri5<State>()),
-                                    sys, s, 0.0, periods * T, T / 200);
-            const std::array<double, 2> ref = hbState(p, periods * T);
+            // A fixed count of output steps, and the orbit compared at the time reached:
+            // integrate_const to 40 T could stop one step (T/200) short when 8000 · T/200
+            // rounds above 40 T, and that phase error looked like growth.
+            const double tEnd = odeint::integrate_n_steps(
+                odeint::make_controlled(1e-12, 1e-12, odeint::runge_kutta_dopri5<State>()), sys,
+                s, 0.0, T / 200, periods * 200);
+            const std::array<double, 2> ref = hbState(p, tEnd);
             devEnd = std::hypot(s[0] - ref[0], (s[1] - ref[1]) / w);
             if (idx == mid)
                 QVERIFY2(!p.stable && devEnd > 100 * dev0, qPrintable(QString::number(devEnd / dev0)));
