@@ -13,14 +13,12 @@ namespace isolab {
 
 namespace {
 bool builds(const Design& d, QString* error) {
-    try {
-        Model::build(d);
+    std::string why;
+    if (designBuilds(d, error ? &why : nullptr))
         return true;
-    } catch (const DesignError& e) {
-        if (error)
-            *error = QString::fromStdString(e.what());
-        return false;
-    }
+    if (error)
+        *error = QString::fromStdString(why);
+    return false;
 }
 } // namespace
 

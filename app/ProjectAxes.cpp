@@ -17,15 +17,6 @@ namespace {
 /// `view.axis`: the axis shown when the file was saved (GUI state, like the rest of "view").
 const QString kViewAxis = QStringLiteral("axis");
 
-bool builds(const Design& d) {
-    try {
-        Model::build(d);
-        return true;
-    } catch (const DesignError&) {
-        return false;
-    }
-}
-
 /// The starting design of a new axis: the shown one turned horizontal for x and y. It must
 /// build, or the saved project could not be opened again (the monkey, seed 17: a horizontal
 /// Euler spring has no load to balance). Else the balanced values fixed as solved; else the
@@ -35,7 +26,7 @@ Design newAxisDesign(const Design& from, Axis a) {
     Design d = from;
     d.payload.orientation = o;
     d.extra.clear();
-    if (builds(d))
+    if (designBuilds(d))
         return d;
     try {
         const Design solved = Model::build(from).design();
@@ -45,7 +36,7 @@ Design newAxisDesign(const Design& from, Axis a) {
             for (std::size_t i = 0; i < list->size(); ++i)
                 fixBalance((*list)[i], i < solvedList.size() ? &solvedList[i] : nullptr);
         }
-        if (builds(fixed))
+        if (designBuilds(fixed))
             return fixed;
     } catch (const DesignError&) {
     }

@@ -62,15 +62,6 @@ bool anyBalance(const std::vector<ElementData>& list) {
     return false;
 }
 
-bool builds(const Design& d) {
-    try {
-        Model::build(d);
-        return true;
-    } catch (const DesignError&) {
-        return false;
-    }
-}
-
 } // namespace
 
 ElementData scaleElementDefaults(const ElementData& e, double f, double w) {
@@ -109,7 +100,7 @@ ElementData defaultElementFor(std::string_view type, const Design& design, bool 
         weight > 0 && std::isfinite(weight) ? weight / kDefaultsReferenceWeight : 1.0;
 
     const ElementData first = scaleElementDefaults(base, lengthScale, forceScale);
-    if (!builds(design))
+    if (!designBuilds(design))
         return first; // nothing to check against: the scaled defaults are the best guess
     // Elements with a singularity near their own size (magnets' gap, a pendulum's length, a
     // table's end) need their lengths beyond the range: grow them until the design builds. An
@@ -122,7 +113,7 @@ ElementData defaultElementFor(std::string_view type, const Design& design, bool 
         double f = lengthScale;
         for (int attempt = 0; attempt < 12; ++attempt, f *= 1.5) {
             list.back() = scaleElementDefaults(base, f, forceScale * share);
-            if (builds(trial))
+            if (designBuilds(trial))
                 return list.back();
         }
     }

@@ -170,6 +170,17 @@ Model Model::buildResolved(const Design& resolved) {
     return m;
 }
 
+bool designBuilds(const Design& d, std::string* why) {
+    try {
+        (void)Model::build(d);
+        return true;
+    } catch (const DesignError& e) {
+        if (why)
+            *why = e.what();
+        return false;
+    }
+}
+
 Model Model::build(const Design& design) {
     validateDesignValues(design);
     Design d = design;

@@ -73,6 +73,10 @@ private:
     std::optional<std::pair<std::string, double>> m_balanced;
 };
 
+/// Whether Model::build accepts the design; when not, `why` (if given) gets the DesignError's
+/// one-line message (its JSON path first).
+bool designBuilds(const Design& d, std::string* why = nullptr);
+
 /// Checks the design-level values (payload, gravity, damping, range, excitation, recenter).
 /// Throws DesignError naming the JSON path.
 void validateDesignValues(const Design& d);
