@@ -96,17 +96,7 @@ StaticResult statics(const Model& m) { return analyzeStatics(m); }
 // Carrella QZS as in resources/examples/carrella-qzs.isolab (20 kg, kv = 10 kN/m, two oblique
 // springs 4950 N/m, L0 = 0.1 m, a = 0.05 m; c = 10 N·s/m; Y = 1 mm), on a narrower grid.
 Design carrella(int points = 60) {
-    Design d;
-    d.payload.mass = 20;
-    ElementData v = defaultElement("linear_spring");
-    v.numbers["stiffness"] = 10000;
-    v.balance.insert("preload");
-    d.original.push_back(v);
-    ElementData o = defaultElement("oblique_springs");
-    o.numbers = {{"count", 2}, {"stiffness", 4950}, {"free_length", 0.1}, {"span", 0.05}};
-    d.added.push_back(o);
-    d.viscousDamping = 10;
-    d.range = {-0.05, 0.05};
+    Design d = test::carrellaQzs();
     d.excitation = {0.001, 0.3, 1.0, points};
     return d;
 }

@@ -8,6 +8,7 @@
 #include "analysis/ForceField.hpp"
 #include "analysis/HbSystem.hpp"
 #include "model/Catalogue.hpp"
+#include "support/Designs.h"
 
 #include <QtTest>
 
@@ -26,22 +27,7 @@ constexpr double kPi = std::numbers::pi;
 namespace odeint = boost::numeric::odeint;
 
 /// resources/examples/carrella-qzs.isolab (default grid 0.05–20 Hz, 200 points).
-Design carrellaExample() {
-    Design d;
-    d.payload.mass = 20;
-    ElementData v = defaultElement("linear_spring");
-    v.numbers["stiffness"] = 10000;
-    v.balance = {"preload"};
-    v.numbers.erase("preload");
-    d.original.push_back(v);
-    ElementData o = defaultElement("oblique_springs");
-    o.numbers = {{"count", 2}, {"stiffness", 4950}, {"free_length", 0.1}, {"span", 0.05}};
-    d.added.push_back(o);
-    d.viscousDamping = 10;
-    d.range = {-0.05, 0.05};
-    d.excitation = {0.001, 0.05, 20, 200};
-    return d;
-}
+Design carrellaExample() { return test::carrellaQzs(); }
 
 /// The NLvib Duffing example (see test_harmonic_balance.cpp), force excited.
 Design nlvibDuffing() {

@@ -325,20 +325,7 @@ private slots:
     void harmonicBalance_givesPeakAndJump() {
         // Carrella's QZS isolator (the bundled carrella-qzs): a hardening Duffing well with a
         // jump; every stable sample has a peak T above 1.
-        Design d;
-        d.payload.mass = 20;
-        d.viscousDamping = 10;
-        ElementData kv = defaultElement("linear_spring");
-        kv.numbers["stiffness"] = 10000;
-        kv.balance = {"preload"};
-        d.original.push_back(kv);
-        ElementData ko = defaultElement("oblique_springs");
-        ko.numbers = {{"count", 2}, {"stiffness", 4950}, {"free_length", 0.1}, {"span", 0.05}};
-        d.added.push_back(ko);
-        d.range = {-0.05, 0.05};
-        d.excitation.amplitude = 0.001;
-        d.excitation.fMin = 0.05;
-        d.excitation.fMax = 20;
+        const Design d = test::carrellaQzs();
         ToleranceOptions o;
         o.vary = {{"added[0].stiffness", parseDistribution("uniform:4800:4940")}}; // K(0) > 0
         o.samples = 3;

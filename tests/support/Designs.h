@@ -29,6 +29,26 @@ inline Design driverSeat(double obliqueStiffness = 2000, double damping = 0) {
     return d;
 }
 
+/// resources/examples/carrella-qzs.isolab: 20 kg on a 10 000 N/m spring whose preload is
+/// "balance", two oblique springs of 4950 N/m (free length 0.1 m, span 0.05 m), c = 10 N·s/m,
+/// range ±0.05 m, base amplitude 1 mm over 0.05–20 Hz (200 points): a hardening QZS well
+/// (K(0) = 100 N/m) whose sweeps jump.
+inline Design carrellaQzs() {
+    Design d;
+    d.payload.mass = 20;
+    ElementData v = defaultElement("linear_spring");
+    v.numbers["stiffness"] = 10000;
+    v.balance = {"preload"};
+    d.original.push_back(v);
+    ElementData o = defaultElement("oblique_springs");
+    o.numbers = {{"count", 2}, {"stiffness", 4950}, {"free_length", 0.1}, {"span", 0.05}};
+    d.added.push_back(o);
+    d.viscousDamping = 10;
+    d.range = {-0.05, 0.05};
+    d.excitation = {0.001, 0.05, 20, 200};
+    return d;
+}
+
 /// driverSeat() with a pair of magnets (moment_fixed 0.1, gap 0.2) added: three elements.
 inline Design driverSeatWithMagnets() {
     Design d = driverSeat();
