@@ -61,6 +61,14 @@ void editCell(QTableWidget* t, int row, int col, const QString& text) {
     QTRY_COMPARE(t->item(row, col)->text(), text); // the delegate commits on the next event loop
 }
 
+/// The panel on edgeDesign(), shown at a size where every control is visible.
+bool showOnEdgeDesign(TolerancePanel& panel) {
+    panel.setDesign(edgeDesign());
+    panel.resize(520, 820);
+    panel.show();
+    return QTest::qWaitForWindowActive(&panel);
+}
+
 } // namespace
 
 class TestTolerancePanel : public QObject {
@@ -68,10 +76,7 @@ class TestTolerancePanel : public QObject {
 private slots:
     void runFromTheWidgets() {
         TolerancePanel panel;
-        panel.setDesign(edgeDesign());
-        panel.resize(520, 820);
-        panel.show();
-        QVERIFY(QTest::qWaitForWindowActive(&panel));
+        QVERIFY(showOnEdgeDesign(panel));
         QVERIFY(!panel.runButton()->isEnabled()); // nothing varied yet
 
         click(panel.addButton());
@@ -135,10 +140,7 @@ private slots:
 
     void badDistribution_saysWhy() {
         TolerancePanel panel;
-        panel.setDesign(edgeDesign());
-        panel.resize(520, 820);
-        panel.show();
-        QVERIFY(QTest::qWaitForWindowActive(&panel));
+        QVERIFY(showOnEdgeDesign(panel));
         click(panel.addButton());
         editCell(panel.table(), 0, 1, "gauss:2%");
         QSignalSpy done(&panel, &TolerancePanel::studyFinished);
@@ -151,10 +153,7 @@ private slots:
 
     void cancel_stopsALongStudy() {
         TolerancePanel panel;
-        panel.setDesign(edgeDesign());
-        panel.resize(520, 820);
-        panel.show();
-        QVERIFY(QTest::qWaitForWindowActive(&panel));
+        QVERIFY(showOnEdgeDesign(panel));
         click(panel.addButton());
         typeInto(panel.samplesBox(), "1000000");
         QSignalSpy done(&panel, &TolerancePanel::studyFinished);
