@@ -233,7 +233,9 @@ OptimisePanel::~OptimisePanel() {
 }
 
 void OptimisePanel::refreshPaths() {
-    if (!m_project)
+    // Not on every move of a drag: the committed design it lists does not change until the
+    // release (the tolerance page skips previews the same way).
+    if (!m_project || m_project->isPreviewing())
         return;
     const Design& d = m_project->committedDesign();
     QStringList paths;
