@@ -23,7 +23,6 @@
 #include <boost/math/special_functions/ellint_1.hpp>
 #include <boost/math/special_functions/ellint_2.hpp>
 #include <boost/math/special_functions/ellint_d.hpp>
-#include <boost/math/tools/roots.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -39,6 +38,11 @@ constexpr double kMaxM = 1.0 - 1e-15;
 /// Below this m the power series about 0 is used for the Taylor coefficients.
 constexpr double kSeriesLimit = 0.5;
 
+// Carlson's integrals in double precision: Boost's default promotes them to long double (x87),
+// which made the elliptic integrals most of an Euler spring's cost (the statics of the
+// euler-spring example spent 57 % of its time there) for digits beyond double's anyway.
+using DoublePolicy = boost::math::policies::policy<boost::math::policies::promote_double<false>>;
+
 struct EllipticKD {
     double K, D;
 };
@@ -47,13 +51,18 @@ EllipticKD ellipticKD(double m) {
     if (m <= 0.0)
         return {std::numbers::pi / 2, std::numbers::pi / 4};
     const double k = std::sqrt(m);
-    return {boost::math::ellint_1(k), boost::math::ellint_d(k)};
+    return {boost::math::ellint_1(k, DoublePolicy()), boost::math::ellint_d(k, DoublePolicy())};
 }
 
 /// Δ/L as a function of m.
-double shorteningRatio(double m) {
-    const EllipticKD e = ellipticKD(m);
-    return 2.0 * m * e.D / e.K;
+double shorteningRatio(const EllipticKD& e, double m) { return 2.0 * m * e.D / e.K; }
+double shorteningRatio(double m) { return shorteningRatio(ellipticKD(m), m); }
+
+/// d(Δ/L)/dm. With E = K − mD, K' = (K − D)/(2(1 − m)) and E' = −D/2 (Legendre), Δ/L =
+/// 2(1 − E/K) has the derivative [DK + (K − mD)(K − D)/(1 − m)]/K²: a sum of positive terms,
+/// 1 at m = 0.
+double shorteningSlope(const EllipticKD& e, double m) {
+    return (e.D * e.K + (e.K - m * e.D) * (e.K - e.D) / (1.0 - m)) / (e.K * e.K);
 }
 
 /// Taylor coefficients of K(m0 + t) and D(m0 + t) in t.
@@ -93,8 +102,8 @@ template <int N> void ellipticSeries(double m0, Jet<N>& K, Jet<N>& D) {
     // coefficient with m = m0 + t (m(1 − m) = A + B t − t²).
     const double k = std::sqrt(m0);
     Jet<N> E;
-    K.c[0] = boost::math::ellint_1(k);
-    E.c[0] = boost::math::ellint_2(k);
+    K.c[0] = boost::math::ellint_1(k, DoublePolicy());
+    E.c[0] = boost::math::ellint_2(k, DoublePolicy());
     const double A = m0 * (1.0 - m0), B = 1.0 - 2.0 * m0;
     for (int j = 0; j < N; ++j) {
         const double km1 = j >= 1 ? K.c[j - 1] : 0.0;
@@ -131,17 +140,40 @@ public:
     }
 
 private:
-    /// m with Δ(m) = delta (0 ≤ delta < m_maxDelta).
+    /// m with Δ(m) = delta (0 ≤ delta < m_maxDelta). Newton on Δ/L(m) with its exact slope,
+    /// safeguarded (rtsafe): a bisection of the bracket instead of any step that would leave it
+    /// or would not halve the previous one. Δ/L ≈ m + m²/8 for small m and 2 − 2/K(m) with
+    /// K ≈ ½ ln(16/(1 − m)) near m = 1, which give the start: 3–5 evaluations where the
+    /// bracketing solver took ~10.
     double solveM(double delta) const {
         if (delta <= 0.0)
             return 0.0;
         const double target = delta / m_l;
-        auto f = [target](double m) { return shorteningRatio(m) - target; };
-        boost::uintmax_t iters = 200;
-        const auto r = boost::math::tools::toms748_solve(
-            f, 0.0, kMaxM, -target, shorteningRatio(kMaxM) - target,
-            boost::math::tools::eps_tolerance<double>(52), iters);
-        return 0.5 * (r.first + r.second);
+        double lo = 0.0, hi = kMaxM;
+        double m = target <= 1.0 ? target / (1.0 + target / 8.0)
+                                 : 1.0 - 16.0 * std::exp(-4.0 / std::max(2.0 - target, 1e-3));
+        m = std::clamp(m, 0.0, kMaxM);
+        double dx = hi - lo, dxOld = dx;
+        for (int it = 0; it < 200; ++it) {
+            const EllipticKD e = ellipticKD(m);
+            const double g = shorteningRatio(e, m) - target, slope = shorteningSlope(e, m);
+            if (g == 0.0)
+                return m;
+            (g < 0.0 ? lo : hi) = m;
+            const bool outside = ((m - hi) * slope - g) * ((m - lo) * slope - g) > 0.0;
+            if (outside || std::abs(2.0 * g) > std::abs(dxOld * slope)) {
+                dxOld = dx;
+                dx = 0.5 * (hi - lo);
+                m = lo + dx;
+            } else {
+                dxOld = dx;
+                dx = g / slope;
+                m -= dx;
+            }
+            if (std::abs(dx) <= 2 * std::numeric_limits<double>::epsilon() * m || !(hi > lo))
+                return m;
+        }
+        return m;
     }
 
     /// Uc(m) of one column.

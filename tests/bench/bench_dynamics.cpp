@@ -8,6 +8,7 @@
 // * The base-excited Duffing isolator of tests/bench/duffing_scipy.py (120 frequencies, both
 //   directions): the peer of the scipy solve_ivp DOP853 script.
 #include "analysis/Dynamics.hpp"
+#include "analysis/ForceField.hpp"
 #include "ProjectFile.h"
 
 #include <benchmark/benchmark.h>
@@ -120,6 +121,26 @@ void exampleHarmonicBalance(benchmark::State& state, const std::string& name) {
     state.counters["points"] = static_cast<double>(points);
 }
 
+/// The fixed costs inside both: the statics, and the checked force fit (ForceField) that both
+/// methods build once per run.
+void exampleStatics(benchmark::State& state, const std::string& name) {
+    state.SetLabel(name);
+    const Model m = Model::build(
+        ProjectFile::read(QString::fromStdString(ISOLAB_EXAMPLES_DIR "/" + name + ".isolab")).design);
+    for (auto _ : state)
+        benchmark::DoNotOptimize(analyzeStatics(m));
+}
+void exampleForceField(benchmark::State& state, const std::string& name) {
+    state.SetLabel(name);
+    const Model m = Model::build(
+        ProjectFile::read(QString::fromStdString(ISOLAB_EXAMPLES_DIR "/" + name + ".isolab")).design);
+    const StaticResult st = analyzeStatics(m);
+    for (auto _ : state) {
+        const detail::ForceField field(m, detail::wellBounds(m, st));
+        benchmark::DoNotOptimize(field.approximated());
+    }
+}
+
 // BM_ExampleSteppedSine/NAME and BM_ExampleHarmonicBalance/NAME for every example; the path of
 // before on the slowest ones only (tens of seconds each): --benchmark_filter=exact.
 const bool kRegistered = [] {
@@ -132,6 +153,11 @@ const bool kRegistered = [] {
         benchmark::RegisterBenchmark(("BM_ExampleHarmonicBalance/" + name).c_str(),
                                      exampleHarmonicBalance, name)
             ->Unit(benchmark::kMillisecond);
+        benchmark::RegisterBenchmark(("BM_ExampleStatics/" + name).c_str(), exampleStatics, name)
+            ->Unit(benchmark::kMicrosecond);
+        benchmark::RegisterBenchmark(("BM_ExampleForceField/" + name).c_str(), exampleForceField,
+                                     name)
+            ->Unit(benchmark::kMicrosecond);
         if (name == "euler-spring" || name == "lacoste" || name == "series-negative-stiffness")
             benchmark::RegisterBenchmark(("BM_ExampleSteppedSine/" + name + "/exact").c_str(),
                                          exampleSteppedSine, name, true)
