@@ -6,9 +6,6 @@
 #include <cmath>
 #include <numbers>
 
-#if defined(__SSE2__) || defined(_M_X64)
-#include <emmintrin.h>
-#endif
 
 namespace isolab::detail {
 
@@ -48,124 +45,6 @@ void addLinearNormalized(Eigen::MatrixXd& J, int ia, int ib, double m, double g)
     J.row(ib) /= m * m;
 }
 } // namespace
-
-LogDet logDet(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu) {
-    LogDet d{static_cast<double>(lu.permutationP().determinant()), 0};
-    const Eigen::MatrixXd& U = lu.matrixLU();
-    // One log for the whole product: its mantissa and binary exponent kept apart (frexp), so
-    // no overflow at any H (a log per pivot was 3 % of a branch).
-    double mantissa = 1;
-    long exponent = 0;
-    for (Eigen::Index i = 0; i < U.rows(); ++i) {
-        d.sign = U(i, i) < 0 ? -d.sign : d.sign;
-        int e = 0;
-        mantissa = std::frexp(mantissa * std::abs(U(i, i)), &e);
-        exponent += e;
-    }
-    d.logAbs = std::log(mantissa) + static_cast<double>(exponent) * std::numbers::ln2;
-    return d;
-}
-
-void SmallLu::compute(const Eigen::MatrixXd& a) {
-    m_fixed = a.rows() == kN && a.cols() == kN;
-    if (!m_fixed) {
-        m_lu.compute(a);
-        return;
-    }
-    double* A = m_a.data();
-    std::copy(a.data(), a.data() + kN * kN, A);
-    for (int k = 0; k < kN; ++k) {
-        double* ck = A + k * kN;
-        int p = k;
-        double best = std::abs(ck[k]); // in a register: re-reading ck[p] serializes the search
-        for (int i = k + 1; i < kN; ++i) {
-            const double v = std::abs(ck[i]);
-            if (v > best) {
-                best = v;
-                p = i;
-            }
-        }
-        m_piv[static_cast<std::size_t>(k)] = p;
-        if (p != k)
-            for (int j = 0; j < kN; ++j)
-                std::swap(A[j * kN + k], A[j * kN + p]);
-        // A zero pivot: as Eigen, the column is left as it is (solve then gives inf or NaN).
-        const double inv = 1 / ck[k];
-        m_inv[static_cast<std::size_t>(k)] = inv;
-        if (ck[k] != 0)
-            for (int i = k + 1; i < kN; ++i)
-                ck[i] *= inv;
-        // Rank-1 update of the trailing block, column by column.
-        const int i0 = k + 1, odd = (kN - i0) % 2;
-        for (int j = k + 1; j < kN; ++j) {
-            double* cj = A + j * kN;
-            const double m = cj[k];
-            if (odd)
-                cj[i0] -= ck[i0] * m;
-#if defined(__SSE2__) || defined(_M_X64)
-            const __m128d mm = _mm_set1_pd(m);
-            for (int i = i0 + odd; i < kN; i += 2)
-                _mm_storeu_pd(cj + i, _mm_sub_pd(_mm_loadu_pd(cj + i), _mm_mul_pd(_mm_loadu_pd(ck + i), mm)));
-#else
-            for (int i = i0 + odd; i < kN; ++i)
-                cj[i] -= ck[i] * m;
-#endif
-        }
-    }
-}
-
-void SmallLu::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
-    if (!m_fixed) {
-        x = m_lu.solve(b);
-        return;
-    }
-    // On a local array (the compiler then knows the stores do not touch A), column-oriented
-    // updates in SSE2 pairs; the rows after the pivot start at k + 1, the ones above it at 0.
-    alignas(16) std::array<double, kN> v;
-    std::copy(b.data(), b.data() + kN, v.begin());
-    for (int k = 0; k < kN; ++k)
-        std::swap(v[static_cast<std::size_t>(k)], v[static_cast<std::size_t>(m_piv[static_cast<std::size_t>(k)])]);
-    const double* A = m_a.data();
-    double* w = v.data();
-    auto axpy = [](double* y, const double* c, double m, int from, int to) {
-        int i = from;
-        if ((to - i) % 2)
-            y[i] -= c[i] * m, ++i;
-#if defined(__SSE2__) || defined(_M_X64)
-        const __m128d mm = _mm_set1_pd(m);
-        for (; i < to; i += 2)
-            _mm_storeu_pd(y + i, _mm_sub_pd(_mm_loadu_pd(y + i), _mm_mul_pd(_mm_loadu_pd(c + i), mm)));
-#else
-        for (; i < to; ++i)
-            y[i] -= c[i] * m;
-#endif
-    };
-    for (int k = 0; k + 1 < kN; ++k) // L (unit diagonal)
-        axpy(w, A + k * kN, w[k], k + 1, kN);
-    for (int k = kN - 1; k >= 0; --k) { // U
-        w[k] *= m_inv[static_cast<std::size_t>(k)];
-        axpy(w, A + k * kN, w[k], 0, k);
-    }
-    x.resize(kN);
-    std::copy(v.begin(), v.end(), x.data());
-}
-
-LogDet SmallLu::logDet() const {
-    if (!m_fixed)
-        return isolab::detail::logDet(m_lu);
-    LogDet d{1, 0};
-    double mantissa = 1;
-    long exponent = 0;
-    for (int k = 0; k < kN; ++k) {
-        const double u = m_a[static_cast<std::size_t>(k * kN + k)];
-        d.sign = (u < 0) != (m_piv[static_cast<std::size_t>(k)] != k) ? -d.sign : d.sign;
-        int e = 0;
-        mantissa = std::frexp(mantissa * std::abs(u), &e);
-        exponent += e;
-    }
-    d.logAbs = std::log(mantissa) + static_cast<double>(exponent) * std::numbers::ln2;
-    return d;
-}
 
 HbSystem::HbSystem(const Model& model, const StaticResult& statics, int harmonics, bool force,
                    double drive, double fRef, double logStep, const ForceField* field)

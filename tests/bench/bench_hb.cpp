@@ -3,6 +3,7 @@
 // each with the force read from its Chebyshev fit (exact:0, the default) and from the elements.
 // The designs are those of resources/examples (the bench links the core only).
 #include "analysis/Dynamics.hpp"
+#include "analysis/SmallLu.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -67,4 +68,22 @@ BENCHMARK(BM_HbDriverSeat)->ArgName("exact")->Arg(0)->Arg(1)->Unit(benchmark::kM
 BENCHMARK(BM_HbCarrellaQzsCoarse4)->ArgName("exact")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HbDriverSeatCoarse4)->ArgName("exact")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
+} // namespace
+
+namespace {
+/// The 16 × 16 LU of the Newton and Hill matrices (the largest item of the branch's profile)
+/// and one solve, on a diagonally weighted random matrix (pivoting still swaps rows).
+void BM_SmallLu16(benchmark::State& state) {
+    Eigen::MatrixXd a = Eigen::MatrixXd::Random(16, 16);
+    a.diagonal().array() += 0.5;
+    const Eigen::VectorXd b = Eigen::VectorXd::Random(16);
+    Eigen::VectorXd x;
+    detail::SmallLu lu;
+    for (auto _ : state) {
+        lu.compute(a);
+        lu.solve(b, x);
+        benchmark::DoNotOptimize(x.data());
+    }
+}
+BENCHMARK(BM_SmallLu16)->Unit(benchmark::kNanosecond);
 } // namespace
