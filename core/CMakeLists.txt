@@ -12,5 +12,5 @@ find_package(Threads REQUIRED)
 target_link_libraries(isolab_core PUBLIC Threads::Threads)
 # Small dense kernels written as plain loops for the compiler to vectorize, at -O2 too (GCC's
 # default cost model there leaves loops with a remainder scalar); see numerics/HwClones.hpp.
-set_source_files_properties(analysis/SmallLu.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(analysis/SmallLu.cpp numerics/DenseKernels.cpp PROPERTIES COMPILE_OPTIONS
                             $<$<CXX_COMPILER_ID:GNU>:-fvect-cost-model=dynamic>)

@@ -59,9 +59,8 @@ public:
     bool correct(Vec& y, const Vec& t, const Vec& y0, double s, int& its, Vec* tn = nullptr) {
         double last = std::numeric_limits<double>::infinity();
         for (its = 1; its <= kMaxNewton; ++its) {
-            if (!m_sys.residual(y, m_r, &m_J))
+            if (!m_sys.residual(y, m_r, m_aug.data(), m_N + 1))
                 return false;
-            m_aug.topRows(m_N) = m_J;
             m_aug.row(m_N) = t.transpose();
             m_lu.compute(m_aug);
             m_rhs.head(m_N) = -m_r;
@@ -96,9 +95,8 @@ public:
 
     /// Unit tangent of the branch at y, oriented like `prev`.
     bool tangent(const Vec& y, const Vec& prev, Vec& t) {
-        if (!m_sys.residual(y, m_r, &m_J))
+        if (!m_sys.residual(y, m_r, m_aug.data(), m_N + 1))
             return false;
-        m_aug.topRows(m_N) = m_J;
         m_aug.row(m_N) = prev.transpose();
         m_lu.compute(m_aug);
         m_jacAt = y;
@@ -138,10 +136,10 @@ private:
     const detail::HbSystem& m_sys;
     int m_N;
     Vec m_r;
-    Mat m_J, m_aug;
+    Mat m_aug; ///< [∂R/∂x ∂R/∂μ; tangent row]
     Vec m_rhs, m_d;
     detail::SmallLu m_lu;
-    Vec m_jacAt, m_detAt; ///< where m_J was evaluated; where m_det was
+    Vec m_jacAt, m_detAt; ///< where the Jacobian in m_aug was evaluated; where m_det was
     detail::LogDet m_det;
 };
 

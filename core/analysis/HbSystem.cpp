@@ -1,6 +1,7 @@
 // The harmonic-balance residual, its analytic Jacobian (alternating frequency–time) and the
 // Floquet multipliers of a periodic orbit. See HbSystem.hpp for the equations.
 #include "analysis/HbSystem.hpp"
+#include "numerics/DenseKernels.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -61,23 +62,25 @@ HbSystem::HbSystem(const Model& model, const StaticResult& statics, int harmonic
     // (force); residual in units of the inertia force A ω_ref² L.
     m_L = force ? drive / (m_A * m_wRef * m_wRef) : drive;
     m_S = m_A * m_wRef * m_wRef * m_L;
+    // Column-major tables, one sampled function per column (numerics/DenseKernels.hpp):
+    // synthesis E (z = E x), analysis Eᵀ-weighted (r = Aᵀ f) and the Fourier sums of K.
+    const int nT = 2 * m_H + 2;
     m_E.resize(m_Ns, m_N);
-    m_Einv.resize(m_N, m_Ns);
-    m_cosT.resize(2 * m_H + 2, m_Ns);
-    m_sinT.resize(2 * m_H + 2, m_Ns);
+    m_analysis.resize(m_Ns, m_N);
+    m_trig.resize(m_Ns, 2 * nT);
     for (int j = 0; j < m_Ns; ++j) {
         const double tau = kTwoPi * j / m_Ns;
-        for (int n = 0; n <= 2 * m_H + 1; ++n) {
-            m_cosT(n, j) = std::cos(n * tau) / m_Ns;
-            m_sinT(n, j) = std::sin(n * tau) / m_Ns;
+        for (int n = 0; n < nT; ++n) {
+            m_trig(j, n) = std::cos(n * tau) / m_Ns;
+            m_trig(j, nT + n) = std::sin(n * tau) / m_Ns;
         }
         m_E(j, 0) = 1;
-        m_Einv(0, j) = 1.0 / m_Ns;
+        m_analysis(j, 0) = 1.0 / m_Ns;
         for (int k = 1; k <= m_H; ++k) {
             m_E(j, 2 * k - 1) = std::cos(k * tau);
             m_E(j, 2 * k) = std::sin(k * tau);
-            m_Einv(2 * k - 1, j) = 2.0 / m_Ns * std::cos(k * tau);
-            m_Einv(2 * k, j) = 2.0 / m_Ns * std::sin(k * tau);
+            m_analysis(j, 2 * k - 1) = 2.0 / m_Ns * std::cos(k * tau);
+            m_analysis(j, 2 * k) = 2.0 / m_Ns * std::sin(k * tau);
         }
     }
     m_lastY.resize(m_N + 1);
@@ -87,8 +90,7 @@ HbSystem::HbSystem(const Model& model, const StaticResult& statics, int harmonic
     m_K.resize(m_Ns);
     m_f.resize(m_Ns);
     m_k.resize(m_Ns);
-    m_Cn.resize(2 * m_H + 2);
-    m_Sn.resize(2 * m_H + 2);
+    m_CS.resize(2 * nT);
     m_Jp.resize(m_N, m_N);
     m_Ja.resize(m_N + 1, m_N + 1);
 }
@@ -112,7 +114,7 @@ bool HbSystem::sample(const Eigen::VectorXd& y) const {
     m_lastY = y;
     m_sampled = true;
     m_sampleOk = false;
-    m_z.noalias() = m_E * y.head(m_N);
+    matVec(m_E.data(), m_Ns, m_N, y.data(), m_z.data());
     for (int j = 0; j < m_Ns; ++j)
         m_qc[j] = std::clamp(m_qOp + m_L * m_z[j], m_bounds.lo, m_bounds.hi);
     if (m_field) // all samples at once: the fit's batch runs eight recurrences side by side
@@ -130,16 +132,17 @@ bool HbSystem::sample(const Eigen::VectorXd& y) const {
         if (!std::isfinite(m_f[j]) || !std::isfinite(m_k[j]))
             return false;
     }
-    m_Cn.noalias() = m_cosT * m_k;
-    m_Sn.noalias() = m_sinT * m_k;
+    matTVec(m_trig.data(), m_Ns, static_cast<int>(m_trig.cols()), m_k.data(), m_CS.data());
     m_sampleOk = true;
     return true;
 }
 
 void HbSystem::galerkin(Eigen::Ref<Eigen::MatrixXd> G, double scale, bool antiperiodic) const {
     // (1/Ns) Σ K cos nτ = C_n, (1/Ns) Σ K sin nτ = S_n, C_−n = C_n, S_−n = −S_n.
-    auto C = [&](int n) { return scale * m_Cn[std::abs(n)]; };
-    auto S = [&](int n) { return n < 0 ? -scale * m_Sn[-n] : scale * m_Sn[n]; };
+    const double* Cn = m_CS.data();
+    const double* Sn = m_CS.data() + m_CS.size() / 2;
+    auto C = [&](int n) { return scale * Cn[std::abs(n)]; };
+    auto S = [&](int n) { return n < 0 ? -scale * Sn[-n] : scale * Sn[n]; };
     if (!antiperiodic) {
         // Basis 1, cos hτ, sin hτ; analysis weights 1/Ns (mean) and 2/Ns.
         G(0, 0) = C(0);
@@ -169,6 +172,14 @@ void HbSystem::galerkin(Eigen::Ref<Eigen::MatrixXd> G, double scale, bool antipe
 }
 
 bool HbSystem::residual(const Eigen::VectorXd& y, Eigen::VectorXd& r, Eigen::MatrixXd* jac) const {
+    if (!jac)
+        return residual(y, r, nullptr, 0);
+    jac->resize(m_N, m_N + 1);
+    return residual(y, r, jac->data(), m_N);
+}
+
+bool HbSystem::residual(const Eigen::VectorXd& y, Eigen::VectorXd& r, double* jac,
+                        Eigen::Index stride) const {
     if (!sample(y))
         return false;
     const auto x = y.head(m_N);
@@ -176,7 +187,7 @@ bool HbSystem::residual(const Eigen::VectorXd& y, Eigen::VectorXd& r, Eigen::Mat
     // Linear part, harmonic by harmonic: D² = −k², D maps (a, b) to (k b, −k a).
     const double wr = w / m_wRef, cr = m_c / (m_A * m_wRef);
     r.resize(m_N);
-    r.noalias() = m_Einv * m_f;
+    matTVec(m_analysis.data(), m_Ns, m_N, m_f.data(), r.data());
     r /= m_S;
     for (int h = 1; h <= m_H; ++h) {
         const double a = x[2 * h - 1], b = x[2 * h];
@@ -188,8 +199,8 @@ bool HbSystem::residual(const Eigen::VectorXd& y, Eigen::VectorXd& r, Eigen::Mat
     if (!r.allFinite())
         return false;
     if (jac) {
-        Eigen::MatrixXd& J = *jac;
-        J.resize(m_N, m_N + 1);
+        Eigen::Map<Eigen::MatrixXd, 0, Eigen::OuterStride<>> J(jac, m_N, m_N + 1,
+                                                                Eigen::OuterStride<>(stride));
         galerkin(J.leftCols(m_N), m_L / m_S, false);
         J.col(m_N).setZero();
         const double dwr = wr * m_h; // d(ω/ω_ref)/dμ
@@ -205,8 +216,7 @@ bool HbSystem::residual(const Eigen::VectorXd& y, Eigen::VectorXd& r, Eigen::Mat
         }
         if (!m_force) // d(A Y ω²)/dμ = 2 A Y ω² h
             J(2, m_N) -= 2 * m_A * w * w * m_drive * m_h / m_S;
-        if (!J.allFinite())
-            return false;
+        // J is finite: sample() checked every K, and r (finite) holds every x and ω linearly.
     }
     return true;
 }
@@ -251,8 +261,8 @@ void HbSystem::outputs(const Eigen::VectorXd& y, double& transmissibility, doubl
         double f, k;
         forceStiffness(q, f, k);
         f -= m_fOp;
-        fa += m_Einv(1, j) * f;
-        fb += m_Einv(2, j) * f;
+        fa += m_analysis(j, 1) * f;
+        fb += m_analysis(j, 2) * f;
     }
     transmissibility = std::hypot(fa + m_c * w * b, fb - m_c * w * a) / m_drive;
 }
@@ -272,7 +282,7 @@ std::array<std::complex<double>, 2> HbSystem::hill(const Eigen::VectorXd& y,
         return {std::complex<double>(0), std::complex<double>(0)};
     const double w = omega(m_lastY[m_N]);
     const double g = m_c / (m_A * w), scale = 1 / (m_A * w * w);
-    const double kBar = scale * m_Cn[0];
+    const double kBar = scale * m_CS[0];
     LogDet per;
     if (near && jacobian) {
         // ∂R/∂x = (ω/ω_ref)² × the τ-form operator; the normalization divides by ∏ h⁴.

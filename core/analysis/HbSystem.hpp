@@ -44,6 +44,11 @@ public:
     /// Residual and, if asked, its Jacobian [∂R/∂x | ∂R/∂μ] (N × N+1). False when the force
     /// is not finite somewhere on the orbit.
     bool residual(const Eigen::VectorXd& y, Eigen::VectorXd& r, Eigen::MatrixXd* jac) const;
+    /// The same with the Jacobian written into column-major storage of leading dimension
+    /// `stride` ≥ N (the top N rows of the continuation's (N+1) × (N+1) matrix), or none when
+    /// `jac` is null.
+    bool residual(const Eigen::VectorXd& y, Eigen::VectorXd& r, double* jac,
+                  Eigen::Index stride) const;
 
     /// The linear steady state at ω (coefficients only).
     Eigen::VectorXd linearSolution(double omega) const;
@@ -96,12 +101,13 @@ private:
     double m_qOp, m_fOp, m_A, m_c, m_K0;
     double m_drive; ///< Y (base) or F0 (force)
     double m_wRef, m_h, m_L, m_S;
-    Eigen::MatrixXd m_E;    ///< synthesis, Ns × N
-    Eigen::MatrixXd m_Einv; ///< analysis, N × Ns
-    Eigen::MatrixXd m_cosT, m_sinT; ///< cos nτ_j / Ns, sin nτ_j / Ns, n = 0 … 2H+1 (rows)
+    Eigen::MatrixXd m_E;        ///< synthesis, Ns × N: z = E x
+    Eigen::MatrixXd m_analysis; ///< Ns × N: x = analysisᵀ z (weights 1/Ns, 2/Ns)
+    Eigen::MatrixXd m_trig;     ///< Ns × 2(2H+2): cos nτ_j / Ns, then sin nτ_j / Ns, n ≤ 2H+1
 
     // The last orbit sampled and scratch space (no allocation per call).
-    mutable Eigen::VectorXd m_lastY, m_z, m_f, m_k, m_Cn, m_Sn;
+    mutable Eigen::VectorXd m_lastY, m_z, m_f, m_k;
+    mutable Eigen::VectorXd m_CS; ///< K's Fourier sums C_n, then S_n (n ≤ 2H+1)
     mutable Eigen::VectorXd m_qc, m_F, m_K; ///< clamped samples, F and K there
     mutable bool m_sampled = false, m_sampleOk = false;
     mutable Eigen::MatrixXd m_Jp, m_Ja;
