@@ -31,6 +31,7 @@ constexpr double kTwoPi = 2 * std::numbers::pi;
 constexpr int kMaxNewton = 12;
 constexpr double kNewtonTol = 1e-8;   // last Newton step, relative to max(1, |x|∞)
 constexpr double kNewtonFloor = 1e-6; // … or a step that no longer shrinks, below this
+constexpr int kMaxUnchecked = 4;      // one-step corrections in a row, at most
 constexpr double kDsMax = 1.0, kDsMin = 1e-7, kDsStart = 0.25;
 constexpr double kMaxTurn = 0.25; // rad between consecutive tangents
 constexpr int kMaxPoints = 20000;
@@ -55,7 +56,11 @@ public:
     /// away) serves the tangent and the stability without another evaluation. Also converged
     /// when the steps stop shrinking below kNewtonFloor: the rounding floor of f = F(q) − F(q_op)
     /// where F holds large cancelling parts (LaCoste: spring and weight moments ≈ 5 N·m against
-    /// a residual scale of 2.5e-6 N·m leave steps of ~1e-10 whatever the iterate).
+    /// a residual scale of 2.5e-6 N·m leave steps of ~1e-10 whatever the iterate). And converged
+    /// after one step below kNewtonFloor when the quadratic constant measured at an earlier
+    /// point puts the error left below kNewtonTol / 100: far from resonance the predictor
+    /// lands within ~1e-7 and the second step only confirmed it (about half of all points;
+    /// the last Jacobian then lies within kNewtonFloor, as HbSystem::hill requires).
     bool correct(Vec& y, const Vec& t, const Vec& y0, double s, int& its, Vec* tn = nullptr) {
         double last = std::numeric_limits<double>::infinity();
         for (its = 1; its <= kMaxNewton; ++its) {
@@ -76,9 +81,19 @@ public:
             // after this step is about d_k³ / d_{k−1}²: accepted below kNewtonTol / 100.
             const bool quadratic = its > 1 && step < 0.1 * last &&
                                    step * step * step < 0.01 * kNewtonTol * size * last * last;
-            if (step < kNewtonTol * size || quadratic ||
-                (step < kNewtonFloor * size && step > 0.25 * last))
+            if (its == 2)
+                m_contraction = step / (last * last);
+            // One step from a close predictor: its error C d² by the constant C of the last
+            // point that took two (ten times, for safety), below the same kNewtonTol / 100.
+            // Never more than kMaxUnchecked points in a row, so that C stays current.
+            const bool predicted = its == 1 && m_contraction >= 0 &&
+                                   m_unchecked < kMaxUnchecked && step < kNewtonFloor * size &&
+                                   10 * m_contraction * step * step < 0.01 * kNewtonTol * size;
+            if (step < kNewtonTol * size || quadratic || predicted ||
+                (step < kNewtonFloor * size && step > 0.25 * last)) {
+                m_unchecked = predicted ? m_unchecked + 1 : its > 1 ? 0 : m_unchecked;
                 return !tn || tangentFromLu(t, *tn);
+            }
             last = step;
         }
         return false;
@@ -141,6 +156,8 @@ private:
     detail::SmallLu m_lu;
     Vec m_jacAt, m_detAt; ///< where the Jacobian in m_aug was evaluated; where m_det was
     detail::LogDet m_det;
+    double m_contraction = -1; ///< C of e_{k+1} ≈ C e_k², from the last two-step correction
+    int m_unchecked = 0;       ///< one-step corrections since then
 };
 
 struct FoldSeed {

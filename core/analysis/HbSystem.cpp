@@ -35,15 +35,15 @@ double tailProduct(double kappa, double g, double first) {
     return std::exp(logT);
 }
 
-/// Adds the linear operator D² + g D of one frequency m (rows ia = cos, ib = sin) and divides
-/// the two rows by m², so that det(L0) tends to a finite limit as the truncation grows.
-void addLinearNormalized(Eigen::MatrixXd& J, int ia, int ib, double m, double g) {
+/// Adds the linear operator D² + g D of one frequency m (rows ia = cos, ib = sin). The rows are
+/// not divided by m² (which makes det(L0) tend to a finite limit as the truncation grows): the
+/// determinant's log is corrected instead, by 4 Σ log m (a constant of the system), which
+/// saves two strided row scalings per frequency.
+void addLinear(Eigen::MatrixXd& J, int ia, int ib, double m, double g) {
     J(ia, ia) -= m * m;
     J(ib, ib) -= m * m;
     J(ia, ib) += g * m;
     J(ib, ia) -= g * m;
-    J.row(ia) /= m * m;
-    J.row(ib) /= m * m;
 }
 } // namespace
 
@@ -91,6 +91,7 @@ HbSystem::HbSystem(const Model& model, const StaticResult& statics, int harmonic
     m_f.resize(m_Ns);
     m_k.resize(m_Ns);
     m_CS.resize(2 * nT);
+    m_logHalfFactorial4 = 4 * (std::lgamma(m_H + 1.5) - std::lgamma(0.5));
     m_Jp.resize(m_N, m_N);
     m_Ja.resize(m_N + 1, m_N + 1);
 }
@@ -291,9 +292,10 @@ std::array<std::complex<double>, 2> HbSystem::hill(const Eigen::VectorXd& y,
     } else {
         galerkin(m_Jp, scale, false);
         for (int h = 1; h <= m_H; ++h)
-            addLinearNormalized(m_Jp, 2 * h - 1, 2 * h, h, g);
+            addLinear(m_Jp, 2 * h - 1, 2 * h, h, g);
         m_luP.compute(m_Jp);
         per = m_luP.logDet();
+        per.logAbs -= 4 * std::lgamma(m_H + 1.0); // Σ_{h≤H} log h⁴
     }
     // det(I − M0) = 4 e^{−πg} |sinh πλ|² = 4π² e^{−πg} κ̄ ∏_{h≥1} [(1 − κ̄/h²)² + g²/h²]
     // (λ a root of λ² + gλ + κ̄); the factors h ≤ H are the normalized det(L0_per), so the
@@ -308,9 +310,10 @@ std::array<std::complex<double>, 2> HbSystem::hill(const Eigen::VectorXd& y,
     if (trP * trP > 3.2 * d) {
         galerkin(m_Ja, scale, true);
         for (int h = 1; h <= m_H + 1; ++h)
-            addLinearNormalized(m_Ja, 2 * h - 2, 2 * h - 1, h - 0.5, g);
+            addLinear(m_Ja, 2 * h - 2, 2 * h - 1, h - 0.5, g);
         m_luA.compute(m_Ja);
-        const LogDet anti = m_luA.logDet();
+        LogDet anti = m_luA.logDet();
+        anti.logAbs -= m_logHalfFactorial4; // Σ_{h≤H+1} log (h − ½)⁴
         const double Q = anti.sign * std::exp(anti.logAbs) * 4 * e * tailProduct(kBar, g, m_H + 1.5);
         const double trQ = Q - 1 - d, wP = std::abs(Q), wQ = std::abs(P);
         tr = wP + wQ > 0 ? (wP * trP + wQ * trQ) / (wP + wQ) : trP;

@@ -184,6 +184,49 @@ private slots:
         }
     }
 
+    void everyPointSolvesTheEquationOfMotion() {
+        // The Galerkin residual of every point, from its coefficients alone: the equation
+        // z'' + c z' + z + γ z³ = P sin ωt (force) or = Y ω² sin ωt (base, z = q − y) sampled
+        // at 256 points of the period (alias-free for the cubic of 7 harmonics) and projected
+        // on the harmonics 0 … 7. A point the corrector accepted too early shows up here.
+        for (ExcitationKind kind : {ExcitationKind::Force, ExcitationKind::Base}) {
+            Design d = nlvibDuffing(0.05, 0.6);
+            d.excitation.kind = kind;
+            d.excitation.amplitude = 0.3;
+            const Model m = Model::build(d);
+            const HbBranch b = traceHb(m, 7);
+            QCOMPARE(b.status, Status::Ok);
+            QVERIFY(b.points.size() > 100);
+            const int ns = 256, H = 7;
+            double worst = 0;
+            for (const HbPoint& p : b.points) {
+                const double w = 2 * kPi * p.frequencyHz;
+                const double P = kind == ExcitationKind::Force ? kP : 0.3 * w * w;
+                const auto& c = p.coefficients;
+                std::vector<double> proj(2 * H + 1, 0.0);
+                for (int j = 0; j < ns; ++j) {
+                    const double tau = 2 * kPi * j / ns;
+                    double z = c[0], v = 0, a = 0;
+                    for (int k = 1; k <= H; ++k) {
+                        const double co = std::cos(k * tau), si = std::sin(k * tau);
+                        z += c[2 * k - 1] * co + c[2 * k] * si;
+                        v += k * w * (-c[2 * k - 1] * si + c[2 * k] * co);
+                        a -= k * k * w * w * (c[2 * k - 1] * co + c[2 * k] * si);
+                    }
+                    const double r = a + kC * v + z + kGamma * z * z * z - P * std::sin(tau);
+                    proj[0] += r / ns;
+                    for (int k = 1; k <= H; ++k) {
+                        proj[2 * k - 1] += 2 * r * std::cos(k * tau) / ns;
+                        proj[2 * k] += 2 * r * std::sin(k * tau) / ns;
+                    }
+                }
+                for (double e : proj)
+                    worst = std::max(worst, std::abs(e) / P);
+            }
+            QVERIFY2(worst < 1e-9, qPrintable(QString("worst residual %1 of P").arg(worst)));
+        }
+    }
+
     void duffingOneHarmonicFoldsEqualOneTermRelation() {
         const Model m = Model::build(nlvibDuffing());
         FrfOptions o;
