@@ -29,64 +29,6 @@ namespace odeint = boost::numeric::odeint;
 /// resources/examples/carrella-qzs.isolab (default grid 0.05–20 Hz, 200 points).
 Design carrellaExample() { return test::carrellaQzs(); }
 
-/// The NLvib Duffing example (see test_harmonic_balance.cpp), force excited.
-Design nlvibDuffing() {
-    Design d;
-    d.payload.mass = 1;
-    d.payload.orientation = Orientation::Horizontal;
-    ElementData p = defaultElement("polynomial");
-    p.numbers = {{"k1", 1.0}, {"k2", 0}, {"k3", 0.1}, {"k5", 0}};
-    d.original.push_back(p);
-    d.viscousDamping = 0.05;
-    d.range = {-20, 20};
-    d.excitation = {0.001, 0.5 / (2 * kPi), 2.0 / (2 * kPi), 100};
-    d.excitation.kind = ExcitationKind::Force;
-    d.excitation.force = 0.18;
-    return d;
-}
-
-/// resources/examples/series-negative-stiffness.isolab: 5 kg on K0 = 150 N/m, in parallel a
-/// 100 N/m spring in series with two oblique springs of negative stiffness.
-Design seriesNegativeStiffness() {
-    Design d;
-    d.payload.mass = 5;
-    ElementData k0 = defaultElement("linear_spring");
-    k0.numbers["stiffness"] = 150;
-    k0.balance = {"preload"};
-    k0.numbers.erase("preload");
-    d.original.push_back(k0);
-    ElementData k1 = defaultElement("linear_spring");
-    k1.numbers = {{"stiffness", 100}, {"preload", 0}};
-    k1.balance.clear();
-    ElementData n = defaultElement("oblique_springs");
-    n.numbers = {{"count", 2}, {"stiffness", 50}, {"free_length", 0.05}, {"span", 0.032258}};
-    ElementData s;
-    s.type = "series";
-    s.children = {k1, n};
-    d.added.push_back(s);
-    d.viscousDamping = 2;
-    d.range = {-0.01, 0.01};
-    d.excitation = {0.0005, 0.05, 10, 200};
-    return d;
-}
-
-/// resources/examples/lacoste.isolab: a 1 kg boom (0.5 m, rotation) on a zero-length spring,
-/// fn = 0.05 Hz, grid 0.005–2 Hz.
-Design lacosteExample() {
-    Design d;
-    d.payload.mass = 1;
-    d.payload.coordinate = Coordinate::Rotation;
-    d.payload.arm = 0.5;
-    ElementData z = defaultElement("zero_length_spring");
-    z.numbers = {{"stiffness", 98.101241189}, {"free_length", 0}, {"anchor_radius", 0.2},
-                 {"anchor_tilt", 0.005030337}, {"attach_radius", 0.25}};
-    z.balance.clear();
-    d.original.push_back(z);
-    d.viscousDamping = 0.002;
-    d.range = {-0.3, 0.3};
-    d.excitation = {0.0001, 0.005, 2, 200};
-    return d;
-}
 
 HbBranch traceHb(const Model& m, int harmonics = 7) {
     FrfOptions o;
@@ -194,7 +136,7 @@ class TestHarmonicBalanceStability : public QObject {
 private slots:
     void hillAgreesWithFloquetAlongCarrellaQzs() { checkHillAgainstFloquet(carrellaExample(), 1e-3); }
 
-    void hillAgreesWithFloquetAlongDuffing() { checkHillAgainstFloquet(nlvibDuffing(), 1e-3); }
+    void hillAgreesWithFloquetAlongDuffing() { checkHillAgainstFloquet(test::nlvibDuffing(), 1e-3); }
 
     void hillFindsPeriodDoublingLikeTheMonodromy() {
         // A prescribed orbit z = a cos ωt in a quadratic-stiffness well (K = 1 + 2 k2 z, mass 1,
@@ -273,7 +215,7 @@ private slots:
         // (0.4557, 0.4680 Hz), so the stepped sine on that grid sees the same T up and down
         // and reports no jump. Both HB stable branches are real: started on either, a long
         // direct integration at a frequency between the folds stays on it.
-        const Model m = Model::build(seriesNegativeStiffness());
+        const Model m = Model::build(test::seriesNegativeStiffness());
         const StaticResult st = analyzeStatics(m);
         const HbBranch b = traceHb(m);
         QCOMPARE(b.status, Status::Ok);
@@ -321,7 +263,7 @@ private slots:
         // side, the trailing terms at the rounding floor skipped); it must agree with the
         // one-point read the time domain uses far inside the fit's own tolerance (1e-12 of the
         // force scale), inside the well and on the linear extension past the bounds.
-        for (const Design& d : {seriesNegativeStiffness(), carrellaExample(), nlvibDuffing()}) {
+        for (const Design& d : {test::seriesNegativeStiffness(), carrellaExample(), test::nlvibDuffing()}) {
             const Model m = Model::build(d);
             const StaticResult st = analyzeStatics(m);
             const detail::ForceField field(m, detail::wellBounds(m, st));
@@ -384,7 +326,7 @@ private slots:
     void lacosteTracesFromItsLowestFrequency() {
         // f_min = fn/10: the force is a difference of ~5 N·m moments, far above the 2.5e-6 N·m
         // residual scale, so Newton stops at the rounding floor instead of a fixed 1e-11.
-        const Model m = Model::build(lacosteExample());
+        const Model m = Model::build(test::lacosteExample());
         const StaticResult st = analyzeStatics(m);
         FrfOptions o;
         o.method = FrfMethod::HarmonicBalance;

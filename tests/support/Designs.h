@@ -6,6 +6,7 @@
 #include "model/Design.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace isolab::test {
 
@@ -131,6 +132,67 @@ inline Design pendulumDesign(double mass, double length, double range,
     p.numbers["length"] = length;
     d.original.push_back(p);
     d.range = {-range, range};
+    return d;
+}
+
+/// resources/examples/series-negative-stiffness.isolab: 5 kg on K0 = 150 N/m, in parallel a
+/// 100 N/m spring in series with two oblique springs of negative stiffness.
+inline Design seriesNegativeStiffness() {
+    Design d;
+    d.payload.mass = 5;
+    ElementData k0 = defaultElement("linear_spring");
+    k0.numbers["stiffness"] = 150;
+    k0.balance = {"preload"};
+    k0.numbers.erase("preload");
+    d.original.push_back(k0);
+    ElementData k1 = defaultElement("linear_spring");
+    k1.numbers = {{"stiffness", 100}, {"preload", 0}};
+    k1.balance.clear();
+    ElementData n = defaultElement("oblique_springs");
+    n.numbers = {{"count", 2}, {"stiffness", 50}, {"free_length", 0.05}, {"span", 0.032258}};
+    ElementData s;
+    s.type = "series";
+    s.children = {k1, n};
+    d.added.push_back(s);
+    d.viscousDamping = 2;
+    d.range = {-0.01, 0.01};
+    d.excitation = {0.0005, 0.05, 10, 200};
+    return d;
+}
+
+/// resources/examples/lacoste.isolab: a 1 kg boom (0.5 m, rotation) on a zero-length spring,
+/// fn = 0.05 Hz, grid 0.005–2 Hz.
+inline Design lacosteExample() {
+    Design d;
+    d.payload.mass = 1;
+    d.payload.coordinate = Coordinate::Rotation;
+    d.payload.arm = 0.5;
+    ElementData z = defaultElement("zero_length_spring");
+    z.numbers = {{"stiffness", 98.101241189}, {"free_length", 0}, {"anchor_radius", 0.2},
+                 {"anchor_tilt", 0.005030337}, {"attach_radius", 0.25}};
+    z.balance.clear();
+    d.original.push_back(z);
+    d.viscousDamping = 0.002;
+    d.range = {-0.3, 0.3};
+    d.excitation = {0.0001, 0.005, 2, 200};
+    return d;
+}
+
+/// The NLvib Duffing example: q'' + 0.05 q' + q + 0.1 q³ = P cos Ωt (unit mass, a horizontal
+/// polynomial element, force excited) over Ω = 0.5 … 2 rad/s, 100 points.
+inline Design nlvibDuffing(double force = 0.18) {
+    Design d;
+    d.payload.mass = 1;
+    d.payload.orientation = Orientation::Horizontal;
+    ElementData p = defaultElement("polynomial");
+    p.numbers = {{"k1", 1.0}, {"k2", 0}, {"k3", 0.1}, {"k5", 0}};
+    d.original.push_back(p);
+    d.viscousDamping = 0.05;
+    d.range = {-20, 20};
+    constexpr double twoPi = 2 * std::numbers::pi;
+    d.excitation = {0.001, 0.5 / twoPi, 2.0 / twoPi, 100};
+    d.excitation.kind = ExcitationKind::Force;
+    d.excitation.force = force;
     return d;
 }
 
