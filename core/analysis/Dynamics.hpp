@@ -33,7 +33,14 @@ struct FrfOptions {
     double odeRelTol = 1e-8;
     double odeAbsTol = 1e-12; ///< scaled by the amplitude
     int maxPeriods = 4000;    ///< per frequency, then the point is flagged "not converged"
-    bool parallel = true;     ///< up and down sweeps on two threads
+    /// Time method: the up and down sweeps on two threads. HB: the two walks (below) at once;
+    /// the branch is the same either way.
+    bool parallel = true;
+    /// HB: walk the branch from both ends, from f_max down to about the middle of the linear
+    /// response's arc length and from f_min up until it meets that walk (false: from f_min
+    /// only, the reference of the tests). The points beyond the meeting differ between the two
+    /// settings, not the folds (1e-6) nor the summary.
+    bool hbTwoEnds = true;
     /// Time and HB methods: read an all-analytic force law from a piecewise Chebyshev fit built
     /// once per sweep or branch (checked error below 1e-12 of the force scale); false: the
     /// elements themselves on every evaluation (the reference path of the tests).

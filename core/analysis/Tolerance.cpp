@@ -121,6 +121,7 @@ ToleranceSample evaluate(const Design& design, const ToleranceOptions& options,
                 FrfOptions fo;
                 fo.method = FrfMethod::HarmonicBalance;
                 fo.harmonics = m.design().excitation.harmonics;
+                fo.parallel = false; // the samples already fill every core
                 const FrfResult f = harmonicBalanceFrf(m, st, fo);
                 s.peakT = finite(f.summary.peakTransmissibility);
                 s.jumpDownHz = finite(f.summary.jumpDownHz);

@@ -152,7 +152,9 @@ const bool kRegistered = [] {
             ->MeasureProcessCPUTime();
         benchmark::RegisterBenchmark(("BM_ExampleHarmonicBalance/" + name).c_str(),
                                      exampleHarmonicBalance, name)
-            ->Unit(benchmark::kMillisecond);
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime() // the branch is walked from both ends on two threads
+            ->MeasureProcessCPUTime();
         benchmark::RegisterBenchmark(("BM_ExampleStatics/" + name).c_str(), exampleStatics, name)
             ->Unit(benchmark::kMicrosecond);
         benchmark::RegisterBenchmark(("BM_ExampleForceField/" + name).c_str(), exampleForceField,
