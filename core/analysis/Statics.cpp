@@ -166,6 +166,7 @@ namespace {
 StaticResult analyzeSamples(const Model& model, const std::vector<double>& qs,
                             const std::vector<double>& origF, const std::vector<double>& addedF,
                             const std::vector<double>& totF, const std::vector<double>& totK,
+                            const std::vector<double>& origK,
                             std::optional<double> follow = std::nullopt) {
     StaticResult r;
     const int n = static_cast<int>(qs.size()) - 1;
@@ -343,9 +344,14 @@ StaticResult analyzeSamples(const Model& model, const std::vector<double>& qs,
     r.well = w;
 
     // QZS band: where K_total < 10 % of the original system's K, walking out from the op on
-    // the scan grid, then bisecting each edge.
+    // the scan grid (its samples: no evaluation), then bisecting each edge.
     auto inBand = [&](double q) {
-        return model.eval(Group::Total, q).K < 0.1 * model.eval(Group::Original, q).K;
+        const PointValue o = model.eval(Group::Original, q), a = model.eval(Group::Added, q);
+        return o.K + a.K < 0.1 * o.K;
+    };
+    auto inBandAt = [&](int k) {
+        const auto i = static_cast<std::size_t>(k);
+        return totK[i] < 0.1 * origK[i];
     };
     if (inBand(op->q)) {
         auto edge = [&](double inside, double outside) {
@@ -357,33 +363,37 @@ StaticResult analyzeSamples(const Model& model, const std::vector<double>& qs,
             }
             return inside;
         };
-        const double step = (hi - lo) / n;
         QzsBand band{op->q, op->q};
+        // The grid points on either side of the op: k < up ≤ n have q ≤ op < q; down likewise.
+        int up = 0;
+        while (up <= n && qs[static_cast<std::size_t>(up)] <= op->q)
+            ++up;
+        int down = up - 1;
+        while (down >= 0 && qs[static_cast<std::size_t>(down)] >= op->q)
+            --down;
         double q = op->q;
-        while (true) {
-            const double next = std::min(q + step, hi);
-            if (!inBand(next)) {
-                band.hi = edge(q, next);
-                break;
-            }
-            q = next;
-            if (q >= hi) {
+        for (;; ++up) {
+            if (up > n) {
                 band.hi = hi;
                 break;
             }
-        }
-        q = op->q;
-        while (true) {
-            const double next = std::max(q - step, lo);
-            if (!inBand(next)) {
-                band.lo = edge(q, next);
+            if (!inBandAt(up)) {
+                band.hi = edge(q, qs[static_cast<std::size_t>(up)]);
                 break;
             }
-            q = next;
-            if (q <= lo) {
+            q = qs[static_cast<std::size_t>(up)];
+        }
+        q = op->q;
+        for (;; --down) {
+            if (down < 0) {
                 band.lo = lo;
                 break;
             }
+            if (!inBandAt(down)) {
+                band.lo = edge(q, qs[static_cast<std::size_t>(down)]);
+                break;
+            }
+            q = qs[static_cast<std::size_t>(down)];
         }
         r.qzsBand = band;
     }
@@ -399,7 +409,8 @@ StaticResult analyzeSamples(const Model& model, const std::vector<double>& qs,
 StaticResult analyzeStatics(const Model& model) {
     const int n = kScanIntervals;
     const double lo = model.design().range[0], hi = model.design().range[1];
-    std::vector<double> qs(n + 1), origF(n + 1), addedF(n + 1), totF(n + 1), totK(n + 1);
+    std::vector<double> qs(n + 1), origF(n + 1), addedF(n + 1), totF(n + 1), totK(n + 1),
+        origK(n + 1);
     for (int i = 0; i <= n; ++i) {
         const auto k = static_cast<std::size_t>(i);
         qs[k] = i == n ? hi : lo + (hi - lo) * i / n;
@@ -409,8 +420,9 @@ StaticResult analyzeStatics(const Model& model) {
         addedF[k] = a.F;
         totF[k] = o.F + a.F;
         totK[k] = o.K + a.K;
+        origK[k] = o.K;
     }
-    return analyzeSamples(model, qs, origF, addedF, totF, totK);
+    return analyzeSamples(model, qs, origF, addedF, totF, totK, origK);
 }
 
 StaticResult analyzeStatics(const Model& model, const Curves& curves) {
@@ -429,10 +441,10 @@ StaticResult analyzeStatics(const Model& model, const Curves& curves, std::optio
         // Too coarse or not this model's grid: scan afresh.
         const Curves c = computeCurves(model, kScanIntervals + 1);
         return analyzeSamples(model, c.total.q, c.original.F, c.added.F, c.total.F, c.total.K,
-                              follow);
+                              c.original.K, follow);
     }
     return analyzeSamples(model, curves.total.q, curves.original.F, curves.added.F, curves.total.F,
-                          curves.total.K, follow);
+                          curves.total.K, curves.original.K, follow);
 }
 
 std::optional<OperatingPoint> originalAlone(const Design& design, std::string* reason) {

@@ -121,6 +121,28 @@ private slots:
         QVERIFY(s.taylor && near(s.taylor->k3, 1e5, 1e-12) && std::abs(s.taylor->k1) < 1e-9);
     }
 
+    void qzsBandEdgesOnAnyGrid() {
+        // K = 10 + 2000 q + 3e5 q² (k1 = 1000 − 990, k2 = 1000, k3 = 1e5): the band K < 100 is
+        // the interval between the roots of 3e5 q² + 2000 q − 90, on the default scan (q = 0 a
+        // grid point) and on curves of 1000 points (the op between two grid points).
+        Design d = horizontal(1000);
+        d.added.push_back(polynomial(-990, 1000, 1e5));
+        const Model m = Model::build(d);
+        const double root = std::sqrt(2000.0 * 2000.0 + 4 * 3e5 * 90);
+        const double hi = (-2000 + root) / 6e5, lo = (-2000 - root) / 6e5;
+        for (const StaticResult& s : {analyzeStatics(m), analyzeStatics(m, computeCurves(m, 1000))}) {
+            QVERIFY(s.operatingPoint && std::abs(s.operatingPoint->q) < 1e-15);
+            QVERIFY(s.qzsBand.has_value());
+            QVERIFY2(near(s.qzsBand->hi, hi, 1e-12) && near(s.qzsBand->lo, lo, 1e-12),
+                     qPrintable(QString("%1 %2").arg(s.qzsBand->lo, 0, 'g', 17).arg(s.qzsBand->hi, 0, 'g', 17)));
+        }
+        // K = 10 + 30 q² < 100 for |q| < √3: the band is the whole range.
+        Design wide = horizontal(1000);
+        wide.added.push_back(polynomial(-990, 0, 10));
+        const StaticResult w = analyzeStatics(Model::build(wide));
+        QVERIFY(w.qzsBand && w.qzsBand->lo == -0.05 && w.qzsBand->hi == 0.05);
+    }
+
     void negativeQuarticWell_unstable() {
         Design d = horizontal(1000);
         d.added.push_back(polynomial(-1000, 0, -1e5));
