@@ -85,6 +85,7 @@ HbSystem::HbSystem(const Model& model, const StaticResult& statics, int harmonic
     }
     m_lastY.resize(m_N + 1);
     m_z.resize(m_Ns);
+    m_zInside.resize(m_Ns);
     m_qc.resize(m_Ns);
     m_F.resize(m_Ns);
     m_K.resize(m_Ns);
@@ -92,6 +93,7 @@ HbSystem::HbSystem(const Model& model, const StaticResult& statics, int harmonic
     m_k.resize(m_Ns);
     m_CS.resize(2 * nT);
     m_logHalfFactorial4 = 4 * (std::lgamma(m_H + 1.5) - std::lgamma(0.5));
+    m_logFactorial4 = 4 * std::lgamma(m_H + 1.0);
     m_Jp.resize(m_N, m_N);
     m_Ja.resize(m_N + 1, m_N + 1);
 }
@@ -235,9 +237,10 @@ Eigen::VectorXd HbSystem::linearSolution(double w) const {
 }
 
 bool HbSystem::inside(const Eigen::VectorXd& y, double& where) const {
-    const Eigen::VectorXd z = m_L * (m_E * y.head(m_N));
+    // Into its own scratch: m_z holds the samples of the last orbit (memoized on m_lastY).
+    matVec(m_E.data(), m_Ns, m_N, y.data(), m_zInside.data());
     for (int j = 0; j < m_Ns; ++j) {
-        const double q = m_qOp + z[j];
+        const double q = m_qOp + m_L * m_zInside[j];
         if (!m_bounds.inside(q) || !std::isfinite(q)) {
             where = q;
             return false;
@@ -288,14 +291,14 @@ std::array<std::complex<double>, 2> HbSystem::hill(const Eigen::VectorXd& y,
     if (near && jacobian) {
         // ∂R/∂x = (ω/ω_ref)² × the τ-form operator; the normalization divides by ∏ h⁴.
         per = *jacobian;
-        per.logAbs -= 2 * m_N * std::log(w / m_wRef) + 4 * std::lgamma(m_H + 1.0);
+        per.logAbs -= 2 * m_N * m_h * m_lastY[m_N] + m_logFactorial4; // log(ω/ω_ref) = h μ
     } else {
         galerkin(m_Jp, scale, false);
         for (int h = 1; h <= m_H; ++h)
             addLinear(m_Jp, 2 * h - 1, 2 * h, h, g);
         m_luP.compute(m_Jp);
         per = m_luP.logDet();
-        per.logAbs -= 4 * std::lgamma(m_H + 1.0); // Σ_{h≤H} log h⁴
+        per.logAbs -= m_logFactorial4;
     }
     // det(I − M0) = 4 e^{−πg} |sinh πλ|² = 4π² e^{−πg} κ̄ ∏_{h≥1} [(1 − κ̄/h²)² + g²/h²]
     // (λ a root of λ² + gλ + κ̄); the factors h ≤ H are the normalized det(L0_per), so the

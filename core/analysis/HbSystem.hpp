@@ -107,10 +107,12 @@ private:
 
     // The last orbit sampled and scratch space (no allocation per call).
     mutable Eigen::VectorXd m_lastY, m_z, m_f, m_k;
+    mutable Eigen::VectorXd m_zInside; ///< inside()'s samples of z / L
     mutable Eigen::VectorXd m_CS; ///< K's Fourier sums C_n, then S_n (n ≤ 2H+1)
     mutable Eigen::VectorXd m_qc, m_F, m_K; ///< clamped samples, F and K there
     mutable bool m_sampled = false, m_sampleOk = false;
     double m_logHalfFactorial4 = 0; ///< 4 Σ_{h≤H+1} log(h − ½), the antiperiodic rows' norm
+    double m_logFactorial4 = 0;     ///< 4 Σ_{h≤H} log h, the periodic rows' norm
     mutable Eigen::MatrixXd m_Jp, m_Ja;
     mutable SmallLu m_luP, m_luA;
 };

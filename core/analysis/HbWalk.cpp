@@ -128,6 +128,7 @@ Walk walkBranch(const HbSystem& sys, HbTracer& tr, const WalkSetup& setup,
     double ds = std::min(kDsStart, setup.dsMax);
     Vec curvature; // d²y/ds² estimated from the last step, empty before one
 
+    Vec yn(N + 1), tn(N + 1); // the step's point and tangent, reused (no allocation a step)
     bool finished = false;
     while (!finished) {
         if (progress.cancelled()) {
@@ -148,7 +149,7 @@ Walk walkBranch(const HbSystem& sys, HbTracer& tr, const WalkSetup& setup,
         }
         // Second-order predictor: the branch's curvature from the last two tangents (the
         // corrector then starts ~ds³ away instead of ~ds², usually one Newton step less).
-        Vec yn = y + ds * t, tn;
+        yn = y + ds * t;
         if (curvature.size() == y.size())
             yn += (0.5 * ds * ds) * curvature;
         int its = 0;
@@ -204,8 +205,8 @@ Walk walkBranch(const HbSystem& sys, HbTracer& tr, const WalkSetup& setup,
             curvature = (tn - t) / step;
         else
             curvature.resize(0);
-        y = yn;
-        t = tn;
+        y.swap(yn);
+        t.swap(tn);
         push(y, t);
         if (its <= 3)
             ds = std::min(ds * 1.5, setup.dsMax);
