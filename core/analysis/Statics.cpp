@@ -407,22 +407,7 @@ StaticResult analyzeSamples(const Model& model, const std::vector<double>& qs,
 } // namespace
 
 StaticResult analyzeStatics(const Model& model) {
-    const int n = kScanIntervals;
-    const double lo = model.design().range[0], hi = model.design().range[1];
-    std::vector<double> qs(n + 1), origF(n + 1), addedF(n + 1), totF(n + 1), totK(n + 1),
-        origK(n + 1);
-    for (int i = 0; i <= n; ++i) {
-        const auto k = static_cast<std::size_t>(i);
-        qs[k] = i == n ? hi : lo + (hi - lo) * i / n;
-        const PointValue o = model.eval(Group::Original, qs[k]);
-        const PointValue a = model.eval(Group::Added, qs[k]);
-        origF[k] = o.F;
-        addedF[k] = a.F;
-        totF[k] = o.F + a.F;
-        totK[k] = o.K + a.K;
-        origK[k] = o.K;
-    }
-    return analyzeSamples(model, qs, origF, addedF, totF, totK, origK);
+    return analyzeStatics(model, computeCurves(model, kScanIntervals + 1), std::nullopt);
 }
 
 StaticResult analyzeStatics(const Model& model, const Curves& curves) {
