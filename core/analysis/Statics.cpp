@@ -349,10 +349,7 @@ StaticResult analyzeSamples(const Model& model, const std::vector<double>& qs,
         const PointValue o = model.eval(Group::Original, q), a = model.eval(Group::Added, q);
         return o.K + a.K < 0.1 * o.K;
     };
-    auto inBandAt = [&](int k) {
-        const auto i = static_cast<std::size_t>(k);
-        return totK[i] < 0.1 * origK[i];
-    };
+    auto inBandAt = [&](std::size_t i) { return totK[i] < 0.1 * origK[i]; };
     if (inBand(op->q)) {
         auto edge = [&](double inside, double outside) {
             for (int it = 0; it < 60; ++it) {
@@ -363,39 +360,23 @@ StaticResult analyzeSamples(const Model& model, const std::vector<double>& qs,
             }
             return inside;
         };
-        QzsBand band{op->q, op->q};
-        // The grid points on either side of the op: k < up ≤ n have q ≤ op < q; down likewise.
-        int up = 0;
-        while (up <= n && qs[static_cast<std::size_t>(up)] <= op->q)
-            ++up;
-        int down = up - 1;
-        while (down >= 0 && qs[static_cast<std::size_t>(down)] >= op->q)
-            --down;
-        double q = op->q;
-        for (;; ++up) {
-            if (up > n) {
-                band.hi = hi;
-                break;
+        // From the op out to the first grid point outside the band (its edge bisected from the
+        // last point inside, or the op), or to the range end.
+        auto walkOut = [&](std::ptrdiff_t k, std::ptrdiff_t dir, double rangeEnd) {
+            double q = op->q;
+            for (; k >= 0 && k <= n; k += dir) {
+                const auto i = static_cast<std::size_t>(k);
+                const double qk = qs[i];
+                if (!inBandAt(i))
+                    return edge(q, qk);
+                q = qk;
             }
-            if (!inBandAt(up)) {
-                band.hi = edge(q, qs[static_cast<std::size_t>(up)]);
-                break;
-            }
-            q = qs[static_cast<std::size_t>(up)];
-        }
-        q = op->q;
-        for (;; --down) {
-            if (down < 0) {
-                band.lo = lo;
-                break;
-            }
-            if (!inBandAt(down)) {
-                band.lo = edge(q, qs[static_cast<std::size_t>(down)]);
-                break;
-            }
-            q = qs[static_cast<std::size_t>(down)];
-        }
-        r.qzsBand = band;
+            return rangeEnd;
+        };
+        // The nearest grid points strictly above and strictly below the op.
+        const std::ptrdiff_t above = std::upper_bound(qs.begin(), qs.end(), op->q) - qs.begin();
+        const std::ptrdiff_t below = std::lower_bound(qs.begin(), qs.end(), op->q) - qs.begin() - 1;
+        r.qzsBand = QzsBand{walkOut(below, -1, lo), walkOut(above, 1, hi)};
     }
 
     // Duffing coefficients: F = U' = Σ k c_k z^(k-1).
