@@ -85,7 +85,7 @@ HbSystem::HbSystem(const Model& model, const StaticResult& statics, int harmonic
     }
     m_lastY.resize(m_N + 1);
     m_z.resize(m_Ns);
-    m_zInside.resize(m_Ns);
+    m_zScratch.resize(m_Ns);
     m_qc.resize(m_Ns);
     m_F.resize(m_Ns);
     m_K.resize(m_Ns);
@@ -236,11 +236,16 @@ Eigen::VectorXd HbSystem::linearSolution(double w) const {
     return x;
 }
 
-bool HbSystem::inside(const Eigen::VectorXd& y, double& where) const {
+const Eigen::VectorXd& HbSystem::scaledSamples(const Eigen::VectorXd& y) const {
     // Into its own scratch: m_z holds the samples of the last orbit (memoized on m_lastY).
-    matVec(m_E.data(), m_Ns, m_N, y.data(), m_zInside.data());
+    matVec(m_E.data(), m_Ns, m_N, y.data(), m_zScratch.data());
+    return m_zScratch;
+}
+
+bool HbSystem::inside(const Eigen::VectorXd& y, double& where) const {
+    const Eigen::VectorXd& z = scaledSamples(y);
     for (int j = 0; j < m_Ns; ++j) {
-        const double q = m_qOp + m_L * m_zInside[j];
+        const double q = m_qOp + m_L * z[j];
         if (!m_bounds.inside(q) || !std::isfinite(q)) {
             where = q;
             return false;
@@ -258,10 +263,10 @@ void HbSystem::outputs(const Eigen::VectorXd& y, double& transmissibility, doubl
     }
     // F_T = f(z) + c z': its fundamental from the samples, plus c ω (b, −a).
     const double w = omega(y[m_N]);
-    const Eigen::VectorXd z = m_L * (m_E * y.head(m_N));
+    const Eigen::VectorXd& z = scaledSamples(y);
     double fa = 0, fb = 0;
     for (int j = 0; j < m_Ns; ++j) {
-        const double q = std::clamp(m_qOp + z[j], m_bounds.lo, m_bounds.hi);
+        const double q = std::clamp(m_qOp + m_L * z[j], m_bounds.lo, m_bounds.hi);
         double f, k;
         forceStiffness(q, f, k);
         f -= m_fOp;

@@ -90,6 +90,9 @@ private:
     /// basis (N+1 × N+1), into the top-left corner of G.
     void galerkin(Eigen::Ref<Eigen::MatrixXd> G, double scale, bool antiperiodic) const;
 
+    /// z / L at the samples of y's orbit, in scratch space (the memoized orbit untouched).
+    const Eigen::VectorXd& scaledSamples(const Eigen::VectorXd& y) const;
+
     /// F and K at q inside the well bounds.
     void forceStiffness(double q, double& f, double& k) const;
 
@@ -107,7 +110,7 @@ private:
 
     // The last orbit sampled and scratch space (no allocation per call).
     mutable Eigen::VectorXd m_lastY, m_z, m_f, m_k;
-    mutable Eigen::VectorXd m_zInside; ///< inside()'s samples of z / L
+    mutable Eigen::VectorXd m_zScratch; ///< scaledSamples()' z / L, apart from the memo
     mutable Eigen::VectorXd m_CS; ///< K's Fourier sums C_n, then S_n (n ≤ 2H+1)
     mutable Eigen::VectorXd m_qc, m_F, m_K; ///< clamped samples, F and K there
     mutable bool m_sampled = false, m_sampleOk = false;
